@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.18)
+project(afc VERSION 0.1.0 DESCRIPTION "Adaptive fuzzy(-neural) controllers: design, tune, freeze, run"
+        LANGUAGES CXX)
+
+option(AFC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI sets this)" OFF)
+option(AFC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(AFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AfcWarnings)
+include(AfcDependencies)
+
+# Layers, in dependency order: runtime <- lmi <- design <- tuning <- cli (see ../shared/DESIGN.md).
+add_subdirectory(runtime)
+add_subdirectory(lmi)
+add_subdirectory(design)
+add_subdirectory(tuning)
+add_subdirectory(cli)
+
+if(AFC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AFC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

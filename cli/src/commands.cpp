@@ -1,0 +1,177 @@
+#include "commands.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+
+#include "afc/design/sim/simulator.hpp"
+#include "afc/io/atomic_file.hpp"
+#include "afc/io/input_error.hpp"
+#include "afc/io/json_field.hpp"
+#include "config.hpp"
+
+#ifndef AFC_VERSION
+#define AFC_VERSION "unknown"
+#endif
+
+namespace afc::cli {
+namespace {
+
+std::string exact(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+nlohmann::json metrics_to_json(const design::Metrics& m, double cost) {
+  return {{"cost", cost},
+          {"ise", m.ise},
+          {"iae", m.iae},
+          {"max_error_after_transient", m.max_error_after_transient},
+          {"max_abs_u", m.max_abs_u},
+          {"control_energy", m.control_energy},
+          {"simulated_time", m.simulated_time},
+          {"diverged", m.diverged},
+          {"fault_samples", m.fault_samples},
+          {"max_parameter_norms", m.max_parameter_norms}};
+}
+
+std::string convergence_csv(const tuning::TuningProblem& problem, const tuning::SearchResult& s) {
+  std::ostringstream out;
+  out << "evaluation,cost,best_cost";
+  for (const auto& p : problem.parameters) out << "," << p.name;
+  out << "\n";
+  for (const auto& r : s.history) {
+    out << r.evaluation << "," << exact(r.cost) << "," << exact(r.best_cost);
+    for (double v : r.values) out << "," << exact(v);
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string summary_text(const TuneConfig& config, const tuning::TuningOutcome& o) {
+  std::ostringstream out;
+  out << "afc tune: " << config.name << " (" << config.path << ")\n";
+  out << "optimiser: " << config.problem.search.algorithm << ", " << o.search.evaluations
+      << " evaluations, " << o.search.stop_reason << ", " << exact(o.seconds) << " s\n\n";
+  out << "parameter            start                  tuned\n";
+  for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-20s %-22.15g %.15g\n",
+                  config.problem.parameters[i].name.c_str(), o.initial_values[i], o.best_values[i]);
+    out << line;
+  }
+  out << "\nstarting configuration:\n" << format_metrics(o.initial.metrics, o.initial.cost);
+  out << "\ntuned configuration:\n" << format_metrics(o.best.metrics, o.best.cost);
+  return out.str();
+}
+
+}  // namespace
+
+std::string format_metrics(const design::Metrics& m, double cost) {
+  std::ostringstream out;
+  out << "  cost: " << exact(cost) << "\n";
+  out << "  ise: " << exact(m.ise) << "\n";
+  out << "  iae: " << exact(m.iae) << "\n";
+  out << "  max_error_after_transient: " << exact(m.max_error_after_transient) << "\n";
+  out << "  max_abs_u: " << exact(m.max_abs_u) << "\n";
+  out << "  control_energy: " << exact(m.control_energy) << "\n";
+  out << "  simulated_time: " << exact(m.simulated_time) << "\n";
+  out << "  diverged: " << (m.diverged ? "true" : "false") << "\n";
+  out << "  fault_samples: " << m.fault_samples << "\n";
+  out << "  max_parameter_norms:";
+  for (double v : m.max_parameter_norms) out << " " << exact(v);
+  out << "\n";
+  return out.str();
+}
+
+TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
+                          std::ostream& log) {
+  const TuneConfig config = load_tune_config(config_path);
+  TuneRun run;
+  try {
+    log << "afc tune: " << config.name << ": " << config.problem.parameters.size()
+        << " parameters, up to " << config.problem.search.max_evaluations << " evaluations of "
+        << config.problem.scenario.duration << " s simulations\n";
+    run.outcome = tuning::tune(config.problem);
+  } catch (const std::invalid_argument& e) {
+    // tune() names the field; the config is the file at fault.
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    throw io::InputError(config_path, what.substr(0, colon),
+                         colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+  const tuning::TuningOutcome& o = run.outcome;
+  if (!o.best.valid) throw std::runtime_error("tuning produced no valid controller: " + o.best.failure);
+
+  io::FrozenFile& f = run.frozen;
+  f.controller = o.best.design.params;
+  f.certificate = o.best.design.certificate;
+  nlohmann::json tuned = nlohmann::json::object();
+  for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
+    tuned[config.problem.parameters[i].name] = o.best_values[i];
+  }
+  f.provenance = {{"afc_version", AFC_VERSION},
+                  {"created", utc_now()},
+                  {"config", config.path},
+                  {"config_sha256", config.sha256},
+                  {"example", config.name},
+                  {"optimiser", config.problem.search.algorithm},
+                  {"optimiser_seed", config.problem.search.seed},
+                  {"consequent_seed", config.problem.spec.seed},
+                  {"evaluations", o.search.evaluations},
+                  {"stop_reason", o.search.stop_reason},
+                  {"seconds", o.seconds},
+                  {"tuned_values", tuned},
+                  {"scenario_costs", nlohmann::json::array({metrics_to_json(o.best.metrics, o.best.cost)})},
+                  {"starting_cost", o.initial.cost}};
+  f.scenario = {{"plant", config.plant_json},
+                {"simulation", config.scenario_json},
+                {"cost", cost_to_json(config.problem.weights)}};
+
+  std::filesystem::create_directories(out_dir);
+  run.params_path = (std::filesystem::path(out_dir) / "params.afc.json").string();
+  io::write_file_atomically((std::filesystem::path(out_dir) / "trace.csv").string(), o.best.trace.to_csv());
+  io::write_file_atomically((std::filesystem::path(out_dir) / "convergence.csv").string(),
+                            convergence_csv(config.problem, o.search));
+  const std::string summary = summary_text(config, o);
+  io::write_file_atomically((std::filesystem::path(out_dir) / "summary.txt").string(), summary);
+  io::save_frozen_file(run.params_path, f);
+  log << summary;
+  log << "wrote " << run.params_path << " (and trace.csv, convergence.csv, summary.txt)\n";
+  return run;
+}
+
+Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
+  Replay replay;
+  replay.frozen = io::load_frozen_file(params_path);
+  const io::JsonField scenario(replay.frozen.scenario, params_path, "scenario");
+  scenario.require_only({"plant", "simulation", "cost"});
+  const auto plant = read_plant(scenario.at("plant"));
+  design::Scenario s = read_scenario(scenario.at("simulation"));
+  s.sample_time = replay.frozen.controller.sample_time;
+  const std::string why = s.validate(plant->state_dimension());
+  if (!why.empty()) scenario.at("simulation").fail(why);
+  if (plant->state_dimension() != replay.frozen.controller.order) {
+    scenario.at("plant").fail("its order does not match the controller's");
+  }
+  const tuning::CostWeights weights = read_cost(scenario.at("cost"));
+  runtime::GpRobustFnnController<double> controller(replay.frozen.controller);
+  design::SimulationOptions options;
+  options.record_trace = record_trace;
+  replay.result = design::simulate(*plant, controller, s, options);
+  replay.cost = tuning::price(replay.result.metrics, s, weights);
+  return replay;
+}
+
+}  // namespace afc::cli

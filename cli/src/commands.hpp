@@ -1,0 +1,42 @@
+// The `afc` subcommands as functions (main.cpp only parses the command line).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "afc/design/sim/scenario.hpp"
+#include "afc/io/frozen_file.hpp"
+#include "afc/tuning/gp_robust_fnn_tuning.hpp"
+
+namespace afc::cli {
+
+/// Exit codes of every command.
+enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
+
+struct TuneRun {
+  tuning::TuningOutcome outcome;
+  io::FrozenFile frozen;
+  std::string params_path;
+};
+
+/// afc tune CONFIG --out DIR: validates CONFIG completely, tunes, then writes DIR/params.afc.json,
+/// DIR/trace.csv (best run), DIR/convergence.csv and DIR/summary.txt, each atomically. Nothing is
+/// written when the config is bad or the tuning fails. Throws io::InputError for bad input.
+TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
+                          std::ostream& log);
+
+struct Replay {
+  io::FrozenFile frozen;
+  design::SimulationResult result;
+  double cost = 0.0;
+};
+
+/// afc simulate PARAMS: loads and verifies the frozen file and replays its controller on the
+/// scenario it carries, with the runtime code that would be embedded.
+Replay replay_frozen_file(const std::string& params_path, bool record_trace);
+
+/// The metrics block printed by both tune and simulate (17 significant digits, so that two runs
+/// can be compared exactly as text).
+std::string format_metrics(const design::Metrics& metrics, double cost);
+
+}  // namespace afc::cli

@@ -1,0 +1,37 @@
+// The `afc tune` configuration (YAML, format "afc-tune" version 1; docs/config.md) and the
+// scenario description that frozen files carry for replay.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "afc/design/plants/plant.hpp"
+#include "afc/design/sim/scenario.hpp"
+#include "afc/io/json_field.hpp"
+#include "afc/tuning/gp_robust_fnn_tuning.hpp"
+
+namespace afc::cli {
+
+struct TuneConfig {
+  std::string path;
+  std::string name;         ///< the example's name
+  std::string sha256;       ///< of the config file's bytes (provenance)
+  tuning::TuningProblem problem;
+  nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
+  nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
+};
+
+/// Reads and validates the whole config; every error is io::InputError(path, field, reason).
+TuneConfig load_tune_config(const std::string& path);
+
+/// Plant and scenario sections, shared by configs and frozen files.
+std::shared_ptr<const design::Plant> read_plant(const io::JsonField& plant);
+nlohmann::json plant_to_json(const io::JsonField& plant);
+design::Scenario read_scenario(const io::JsonField& scenario);
+nlohmann::json scenario_to_json(const design::Scenario& scenario);
+tuning::CostWeights read_cost(const io::JsonField& cost);
+nlohmann::json cost_to_json(const tuning::CostWeights& cost);
+
+}  // namespace afc::cli

@@ -1,0 +1,69 @@
+// afc: design, tune, freeze and run adaptive fuzzy(-neural) controllers.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "afc/io/atomic_file.hpp"
+#include "afc/io/input_error.hpp"
+#include "commands.hpp"
+
+namespace {
+
+int run_tune(const std::string& config, const std::string& out) {
+  afc::cli::tune_to_directory(config, out, std::cout);
+  return afc::cli::kExitOk;
+}
+
+int run_simulate(const std::string& params, const std::string& trace_path) {
+  const afc::cli::Replay replay = afc::cli::replay_frozen_file(params, !trace_path.empty());
+  std::cout << "afc simulate: " << params << " (scheme " << replay.frozen.scheme << ", "
+            << replay.frozen.controller.rule_count() << " rules)\n"
+            << afc::cli::format_metrics(replay.result.metrics, replay.cost);
+  if (!trace_path.empty()) {
+    afc::io::write_file_atomically(trace_path, replay.result.trace.to_csv());
+    std::cout << "wrote " << trace_path << "\n";
+  }
+  return replay.result.metrics.diverged ? afc::cli::kExitFailure : afc::cli::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"afc: design, tune, freeze and run adaptive fuzzy(-neural) controllers"};
+  app.require_subcommand(1);
+
+  std::string config, out = "out";
+  CLI::App* tune = app.add_subcommand(
+      "tune",
+      "Autotune a controller on simulated scenarios and freeze it.\n"
+      "Writes OUT/params.afc.json (the frozen controller with its certificate), OUT/trace.csv\n"
+      "(the best run), OUT/convergence.csv and OUT/summary.txt.\n"
+      "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
+  tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();
+  tune->add_option("--out", out, "output directory (created if missing)");
+
+  std::string params, trace;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate",
+      "Replay a frozen controller on the scenario it was tuned on and print its metrics.\n"
+      "Example: afc simulate out/params.afc.json --trace replay.csv");
+  simulate->add_option("params", params, "frozen parameter file (*.afc.json)")->required();
+  simulate->add_option("--trace", trace, "also write the replay's trace as CSV");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? afc::cli::kExitOk : afc::cli::kExitBadInput;
+  }
+  try {
+    if (*tune) return run_tune(config, out);
+    if (*simulate) return run_simulate(params, trace);
+  } catch (const afc::io::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return afc::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return afc::cli::kExitFailure;
+  }
+  return afc::cli::kExitFailure;
+}

@@ -1,0 +1,21 @@
+# Every third-party library afc uses, found the way ../shared/DEPENDENCIES.md verified on Debian 12.
+# Each find states which layer needs it; see docs/dependencies.md for why each one is there.
+find_package(PkgConfig REQUIRED)
+
+# runtime (headers only) and everything above it.
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+# runtime/io: the frozen parameter file.
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+# tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).
+find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+# cli: YAML configs and the command line.
+find_package(yaml-cpp 0.7 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+
+if(AFC_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED CONFIG)
+  include(GoogleTest)
+endif()
+if(AFC_BUILD_BENCH)
+  find_package(benchmark 1.7 REQUIRED CONFIG)
+endif()

@@ -1,0 +1,11 @@
+# afc::design — offline engineering: matrix-equation solvers, plants, simulator, metrics.
+add_library(afc_design STATIC
+  src/gp_robust_fnn_design.cpp
+  src/inverted_pendulum.cpp
+  src/lyapunov.cpp
+  src/placement.cpp
+  src/scenario.cpp)
+add_library(afc::design ALIAS afc_design)
+target_include_directories(afc_design PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(afc_design PUBLIC afc_runtime afc_runtime_io afc_lmi)
+afc_set_warnings(afc_design)

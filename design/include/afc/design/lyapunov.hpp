@@ -1,0 +1,51 @@
+// Continuous Lyapunov equation A^T X + X A + Q = 0 (DESIGN.md convention; seed 000 eq. (40)).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace afc::design {
+
+enum class SolveStatus {
+  kOk,
+  kInvalidInput,  ///< non-square, mismatched sizes, non-finite entries, Q not symmetric
+  kSingular,      ///< lambda_i(A) + lambda_j(A) ~ 0: no unique solution
+};
+
+struct LyapunovOptions {
+  /// Iterative refinement steps (each reuses the Schur form; stops early once the residual stops
+  /// falling). Zero gives plain Bartels-Stewart.
+  int refinement_steps = 2;
+  /// min |lambda_i + lambda_j| / ||A||_F below this is reported as singular.
+  double singularity_tolerance = 1e-13;
+};
+
+/// Solution and diagnostics. X is empty unless status == kOk.
+struct LyapunovResult {
+  SolveStatus status = SolveStatus::kInvalidInput;
+  std::string reason;  ///< human-readable cause when status != kOk
+  Eigen::MatrixXd x;
+  /// ||A^T X + X A + Q||_F / (2 ||A||_F ||X||_F + ||Q||_F)
+  double relative_residual = 0.0;
+  /// min_{i,j} |lambda_i(A) + lambda_j(A)|: the eigenvalue gap of the Lyapunov operator. It bounds
+  /// the separation from above (equal for normal A), so a small value warns of ill-conditioning.
+  double eigenvalue_gap = 0.0;
+  /// max Re lambda(A): < 0 means A is Hurwitz, and then X > 0 whenever Q > 0 (Lemma 1).
+  double spectral_abscissa = 0.0;
+  int refinement_steps = 0;
+
+  bool ok() const { return status == SolveStatus::kOk; }
+};
+
+/// Bartels-Stewart: real Schur form A = U T U^T, then the quasi-triangular equation
+/// T^T Y + Y T = -U^T Q U solved block by block (1x1 and 2x2 diagonal blocks), X = U Y U^T,
+/// followed by iterative refinement on the residual. Cost O(n^3). Q must be symmetric; X then is.
+LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                         const LyapunovOptions& options = {});
+
+/// The relative residual used above, for any candidate X.
+double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                    const Eigen::MatrixXd& x);
+
+}  // namespace afc::design

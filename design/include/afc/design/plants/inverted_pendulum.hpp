@@ -1,0 +1,35 @@
+// Cart-pole inverted pendulum of seed 000 eq. (51) (Examples 2 and 3).
+#pragma once
+
+#include "afc/design/plants/plant.hpp"
+
+namespace afc::design {
+
+struct InvertedPendulumParams {
+  double cart_mass = 1.0;    ///< M [kg]
+  double pole_mass = 0.1;    ///< m [kg]
+  double half_length = 0.5;  ///< l [m], half the rod length
+  double gravity = 9.8;      ///< g [m/s^2]
+};
+
+/// x_1 = pole angle from the vertical [rad], x_2 = its rate, u = force on the cart [N]:
+///   x_2' = (m l x_2^2 sin x_1 cos x_1 - (M + m) g sin x_1 - u cos x_1)
+///          / (m l cos^2 x_1 - (4/3) l (M + m)) + d.
+/// The denominator is < 0 for every x_1 (since m cos^2 <= m < (4/3)(M + m)), so the model is
+/// defined everywhere; g(x) > 0 for |x_1| < pi/2.
+class InvertedPendulum final : public CompanionPlant {
+ public:
+  /// Throws std::invalid_argument unless all parameters are finite and > 0.
+  explicit InvertedPendulum(const InvertedPendulumParams& params);
+
+  int state_dimension() const override { return 2; }
+  double drift(const double* x) const override;
+  double input_gain(const double* x) const override;
+  const InvertedPendulumParams& params() const { return params_; }
+
+ private:
+  double denominator(double angle) const;
+  InvertedPendulumParams params_;
+};
+
+}  // namespace afc::design

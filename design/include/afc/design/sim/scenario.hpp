@@ -1,0 +1,58 @@
+// One closed-loop simulation scenario and what it measures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "afc/design/sim/signal.hpp"
+
+namespace afc::design {
+
+struct Scenario {
+  double duration = 20.0;      ///< [s]
+  double plant_step = 1e-4;    ///< RK4 step h [s]
+  double sample_time = 1e-4;   ///< controller period T_s, an integer multiple of h [s]
+  Eigen::VectorXd initial_state;
+  Signal reference;            ///< r(t); x_1 tracks it, derivatives up to order n are used
+  Signal disturbance;          ///< d(t), added to x_n'
+  double transient = 5.0;      ///< max |e| is measured from this time on [s]
+  double divergence_bound = 1e3;  ///< a run stops as diverged when any |x_i| exceeds it
+
+  /// Empty when valid, else "FIELD: reason".
+  std::string validate(int state_dimension) const;
+  /// Controller samples per run (duration / sample_time, rounded down).
+  long samples() const;
+  /// Plant steps per controller sample.
+  long substeps() const;
+};
+
+/// Closed-loop figures of one run. The tracking error is e = r - x_1; integrals are Riemann sums
+/// on the plant grid (left end points).
+struct Metrics {
+  double ise = 0.0;                        ///< int e^2 dt
+  double iae = 0.0;                        ///< int |e| dt
+  double max_error_after_transient = 0.0;  ///< max |e(t)|, t >= transient
+  double max_abs_u = 0.0;                  ///< max |u|
+  double control_energy = 0.0;             ///< int u^2 dt
+  double simulated_time = 0.0;             ///< [s] (less than duration when diverged)
+  bool diverged = false;
+  long fault_samples = 0;                  ///< samples whose controller step reported a fault
+  std::vector<double> max_parameter_norms; ///< max over time of each parameter block's norm
+};
+
+/// Sampled signals of a run, one row per recorded controller sample.
+struct Trace {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  std::string to_csv() const;
+};
+
+struct SimulationResult {
+  Metrics metrics;
+  Trace trace;
+};
+
+}  // namespace afc::design

@@ -1,0 +1,125 @@
+// Full-grid rule base with normalised fuzzy basis functions (seed 000 eq. (6)).
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "afc/runtime/membership/gaussian.hpp"
+
+namespace afc::runtime {
+
+/// The fuzzy sets of one input: Gaussian centres and widths (same length, widths > 0).
+struct InputPartition {
+  std::vector<double> centres;
+  std::vector<double> widths;
+};
+
+/// Normalised basis w_i = prod_j mu_j^{(i_j)}(z_j) / sum_l prod_j mu_j^{(l_j)}(z_j) over the full
+/// grid of the inputs' fuzzy sets. Rule i has grid index (i_1, ..., i_N) with the first input
+/// varying slowest: i = ((i_1 M_2 + i_2) M_3 + i_3) ... .
+///
+/// Evaluation is separable: the 1-D memberships are computed once per input (sum_j M_j
+/// exponentials), then the h = prod_j M_j products are formed by expanding one input at a time
+/// (about h M/(M-1) multiplications). Each input's memberships are divided by their largest value
+/// before the products; the normalisation cancels that factor exactly, so w is unchanged, but the
+/// largest product is 1 and the denominator is >= 1 for every finite z. No rule base underflows.
+///
+/// Memory is sized in the constructor; evaluate() does not allocate.
+template <typename Scalar>
+class GridBasis {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  GridBasis() = default;
+
+  /// Throws std::invalid_argument for an empty partition, mismatched lengths or a width <= 0.
+  GridBasis(const std::vector<InputPartition>& partitions, GaussianForm form) : form_(form) {
+    if (partitions.empty()) {
+      throw std::invalid_argument("rule base needs at least one input");
+    }
+    std::size_t rules = 1;
+    std::size_t offset = 0;
+    for (std::size_t j = 0; j < partitions.size(); ++j) {
+      const InputPartition& p = partitions[j];
+      if (p.centres.empty() || p.centres.size() != p.widths.size()) {
+        throw std::invalid_argument("input " + std::to_string(j) +
+                                    ": centres and widths must be non-empty and of equal length");
+      }
+      for (double w : p.widths) {
+        if (!(w > 0.0)) {
+          throw std::invalid_argument("input " + std::to_string(j) + ": widths must be > 0");
+        }
+      }
+      set_offsets_.push_back(offset);
+      set_counts_.push_back(p.centres.size());
+      offset += p.centres.size();
+      rules *= p.centres.size();
+    }
+    centres_.resize(static_cast<Eigen::Index>(offset));
+    widths_.resize(static_cast<Eigen::Index>(offset));
+    memberships_.resize(static_cast<Eigen::Index>(offset));
+    for (std::size_t j = 0; j < partitions.size(); ++j) {
+      for (std::size_t k = 0; k < set_counts_[j]; ++k) {
+        const auto idx = static_cast<Eigen::Index>(set_offsets_[j] + k);
+        centres_[idx] = Scalar(partitions[j].centres[k]);
+        widths_[idx] = Scalar(partitions[j].widths[k]);
+      }
+    }
+    rules_ = rules;
+  }
+
+  std::size_t input_count() const { return set_counts_.size(); }
+  std::size_t rule_count() const { return rules_; }
+
+  /// Writes the normalised basis for the inputs z[0..N-1] into w[0..h-1]. The caller guarantees
+  /// finite z (the schemes check their inputs first).
+  void evaluate(const Scalar* z, Scalar* w) noexcept {
+    using std::exp;
+    for (std::size_t j = 0; j < set_counts_.size(); ++j) {
+      const auto begin = static_cast<Eigen::Index>(set_offsets_[j]);
+      const auto count = static_cast<Eigen::Index>(set_counts_[j]);
+      Scalar largest = gaussian_log_membership(z[j], centres_[begin], widths_[begin], form_);
+      memberships_[begin] = largest;
+      for (Eigen::Index k = 1; k < count; ++k) {
+        const Scalar q = gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
+        memberships_[begin + k] = q;
+        if (q > largest) largest = q;
+      }
+      for (Eigen::Index k = 0; k < count; ++k) {
+        memberships_[begin + k] = exp(memberships_[begin + k] - largest);
+      }
+    }
+    // Expand the grid one input at a time, in place and back to front, so that w[a] is read
+    // before any write to an index <= a.
+    w[0] = Scalar(1);
+    std::size_t length = 1;
+    for (std::size_t j = 0; j < set_counts_.size(); ++j) {
+      const std::size_t count = set_counts_[j];
+      const Scalar* mu = memberships_.data() + set_offsets_[j];
+      for (std::size_t a = length; a-- > 0;) {
+        const Scalar base = w[a];
+        for (std::size_t k = count; k-- > 0;) w[a * count + k] = base * mu[k];
+      }
+      length *= count;
+    }
+    Scalar sum(0);
+    for (std::size_t i = 0; i < rules_; ++i) sum += w[i];
+    const Scalar inverse = Scalar(1) / sum;
+    for (std::size_t i = 0; i < rules_; ++i) w[i] *= inverse;
+  }
+
+ private:
+  GaussianForm form_ = GaussianForm::kUnitExponent;
+  std::vector<std::size_t> set_offsets_;
+  std::vector<std::size_t> set_counts_;
+  std::size_t rules_ = 0;
+  Vector centres_;
+  Vector widths_;
+  Vector memberships_;
+};
+
+}  // namespace afc::runtime

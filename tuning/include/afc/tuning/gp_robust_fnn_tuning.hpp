@@ -1,0 +1,76 @@
+// Autotuning of the seed-000 controller on a simulated scenario.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afc/design/gp_robust_fnn_design.hpp"
+#include "afc/design/plants/plant.hpp"
+#include "afc/design/sim/scenario.hpp"
+#include "afc/tuning/bounded_search.hpp"
+#include "afc/tuning/tunable.hpp"
+
+namespace afc::tuning {
+
+/// cost = ise * ISE + effort * (int u^2 dt) / duration; a diverged run or an invalid candidate
+/// costs divergence_penalty * (2 - fraction of the duration survived), so a run that lasts longer
+/// is still ranked better, and any finished run beats any diverged one.
+struct CostWeights {
+  double ise = 1.0;
+  double effort = 0.0;
+  double divergence_penalty = 1e6;
+};
+
+/// The quantities a tuning run may move (names used in configs):
+///   pole_rate       the n-fold pole -rate of the error dynamics (kappa and P follow from it)
+///   switching_gain  y_f
+///   learning_rate   gamma
+///   boundary_layer  phi of the variable-structure term
+///   zeta            of the generalized projection, in [1, 2]
+///   b_hat_floor     b_min
+const std::vector<std::string>& tunable_names();
+/// Throws std::invalid_argument for an unknown name.
+double tunable_value(const design::GpRobustFnnSpec& spec, const std::string& name);
+void set_tunable(design::GpRobustFnnSpec& spec, const std::string& name, double value);
+
+struct TuningProblem {
+  std::shared_ptr<const design::Plant> plant;
+  design::Scenario scenario;  ///< sample_time is taken from spec.base.sample_time
+  design::GpRobustFnnSpec spec;
+  std::vector<TunableParameter> parameters;
+  CostWeights weights;
+  SearchOptions search;
+};
+
+struct Evaluation {
+  bool valid = false;  ///< false when the candidate could not be designed
+  std::string failure;
+  double cost = 0.0;
+  design::GpRobustFnnDesign design;
+  design::Metrics metrics;
+  design::Trace trace;  ///< filled only when asked for
+};
+
+/// Designs the controller for `values` (in the order of problem.parameters), simulates it and
+/// prices the run. Deterministic: the same values give bit-identical results.
+Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& values,
+                    bool record_trace = false);
+
+/// The simulated cost of an already designed controller (shared by evaluate and replays).
+double price(const design::Metrics& metrics, const design::Scenario& scenario,
+             const CostWeights& weights);
+
+struct TuningOutcome {
+  std::vector<double> initial_values;
+  std::vector<double> best_values;  ///< the search's best, or the start if nothing beat it
+  Evaluation initial;  ///< the configuration as given (the hand-tuned or paper's values)
+  Evaluation best;     ///< the best candidate, re-simulated with its trace
+  SearchResult search;
+  double seconds = 0.0;
+};
+
+/// Validates the problem (throws std::invalid_argument "FIELD: reason"), then searches.
+TuningOutcome tune(const TuningProblem& problem);
+
+}  // namespace afc::tuning
