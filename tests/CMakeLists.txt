@@ -1,1 +1,26 @@
+# GoogleTest suites, one executable per layer (keeps the number of Eigen-heavy links small).
+function(afc_add_test_suite name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  afc_set_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+endfunction()
 
+afc_add_test_suite(runtime_tests LABEL unit
+  SOURCES runtime/grid_basis_test.cpp runtime/generalized_projection_test.cpp
+          runtime/gp_robust_fnn_test.cpp runtime/sha256_test.cpp runtime/frozen_file_test.cpp
+  LIBS afc_runtime_io afc_design)
+
+afc_add_test_suite(design_tests LABEL unit
+  SOURCES design/lyapunov_test.cpp design/placement_test.cpp design/pendulum_test.cpp
+          design/parameter_drift_test.cpp design/simulator_test.cpp
+  LIBS afc_design)
+
+afc_add_test_suite(integration_tests LABEL integration
+  SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp
+  LIBS afc_cli)
+target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
+                           AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(integration_tests afc)

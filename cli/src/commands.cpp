@@ -43,6 +43,8 @@ nlohmann::json metrics_to_json(const design::Metrics& m, double cost) {
           {"simulated_time", m.simulated_time},
           {"diverged", m.diverged},
           {"fault_samples", m.fault_samples},
+          {"gain_floor_samples", m.gain_floor_samples},
+          {"saturated_samples", m.saturated_samples},
           {"max_parameter_norms", m.max_parameter_norms}};
 }
 
@@ -89,6 +91,8 @@ std::string format_metrics(const design::Metrics& m, double cost) {
   out << "  simulated_time: " << exact(m.simulated_time) << "\n";
   out << "  diverged: " << (m.diverged ? "true" : "false") << "\n";
   out << "  fault_samples: " << m.fault_samples << "\n";
+  out << "  gain_floor_samples: " << m.gain_floor_samples << "\n";
+  out << "  saturated_samples: " << m.saturated_samples << "\n";
   out << "  max_parameter_norms:";
   for (double v : m.max_parameter_norms) out << " " << exact(v);
   out << "\n";

@@ -15,7 +15,7 @@ Eigen::VectorXd companion_gains_from_poles(const std::vector<std::complex<double
     if (!std::isfinite(poles[i].real()) || !std::isfinite(poles[i].imag())) {
       throw std::invalid_argument("poles: every pole must be finite");
     }
-    for (std::size_t k = i + 1; k-- > 0;) {
+    for (std::size_t k = i + 2; k-- > 0;) {
       coefficients[k] = (k > 0 ? coefficients[k - 1] : 0.0) - poles[i] * coefficients[k];
     }
   }

@@ -10,7 +10,8 @@ namespace afc::tuning {
 
 const std::vector<std::string>& tunable_names() {
   static const std::vector<std::string> names = {"pole_rate", "switching_gain", "learning_rate",
-                                                 "boundary_layer", "zeta", "b_hat_floor"};
+                                                 "boundary_layer", "zeta", "b_hat_floor",
+                                                 "lyapunov_q11"};
   return names;
 }
 
@@ -22,6 +23,10 @@ double* tunable_slot(design::GpRobustFnnSpec& spec, const std::string& name) {
   if (name == "boundary_layer") return &spec.base.boundary_layer;
   if (name == "zeta") return &spec.base.zeta;
   if (name == "b_hat_floor") return &spec.base.b_hat_floor;
+  if (name == "lyapunov_q11") {
+    if (spec.q.size() == 0) throw std::invalid_argument("lyapunov_q11: Q is not set");
+    return &spec.q(0, 0);
+  }
   std::string known;
   for (const auto& n : tunable_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown tunable '" + name + "' (known: " + known + ")");

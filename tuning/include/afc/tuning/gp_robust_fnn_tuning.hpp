@@ -29,6 +29,8 @@ struct CostWeights {
 ///   boundary_layer  phi of the variable-structure term
 ///   zeta            of the generalized projection, in [1, 2]
 ///   b_hat_floor     b_min
+///   lyapunov_q11    Q(1,1), the weight of the position error in v = e^T P e / 2: with P it sets
+///                   the sliding surface e_delta = (P e)_n, hence how fast e decays once on it
 const std::vector<std::string>& tunable_names();
 /// Throws std::invalid_argument for an unknown name.
 double tunable_value(const design::GpRobustFnnSpec& spec, const std::string& name);

@@ -38,7 +38,9 @@ struct Metrics {
   double control_energy = 0.0;             ///< int u^2 dt
   double simulated_time = 0.0;             ///< [s] (less than duration when diverged)
   bool diverged = false;
-  long fault_samples = 0;                  ///< samples whose controller step reported a fault
+  long fault_samples = 0;       ///< samples with a non-finite input or output (held output)
+  long gain_floor_samples = 0;  ///< samples where the controller's gain floor was active
+  long saturated_samples = 0;   ///< samples where the output limit clipped u
   std::vector<double> max_parameter_norms; ///< max over time of each parameter block's norm
 };
 

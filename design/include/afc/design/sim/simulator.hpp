@@ -10,6 +10,7 @@
 
 #include "afc/design/plants/plant.hpp"
 #include "afc/design/sim/rk4.hpp"
+#include "afc/runtime/faults.hpp"
 #include "afc/design/sim/scenario.hpp"
 
 namespace afc::design {
@@ -62,7 +63,10 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
     const double t_sample = static_cast<double>(k * substeps) * h;
     for (int i = 0; i <= n; ++i) reference[i] = scenario.reference.derivative(t_sample, i);
     const double u = controller.step(x.data(), reference.data());
-    if (controller.faults() != 0) ++m.fault_samples;
+    const std::uint32_t faults = controller.faults();
+    if (faults & (runtime::kFaultNonFiniteInput | runtime::kFaultNonFiniteOutput)) ++m.fault_samples;
+    if (faults & runtime::kFaultGainFloorActive) ++m.gain_floor_samples;
+    if (faults & runtime::kFaultOutputSaturated) ++m.saturated_samples;
     m.max_abs_u = std::max(m.max_abs_u, std::abs(u));
     for (Eigen::Index b = 0; b < blocks; ++b) {
       auto& slot = m.max_parameter_norms[static_cast<std::size_t>(b)];

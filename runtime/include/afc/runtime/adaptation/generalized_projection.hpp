@@ -56,6 +56,10 @@ bool clip_to_ball(Eigen::MatrixBase<ThetaDerived>& theta, const Scalar& outer) n
   const Scalar norm_squared = theta.squaredNorm();
   if (!(norm_squared > outer * outer)) return false;
   theta *= outer / sqrt(norm_squared);
+  // Rounding can leave the norm a few ulps above `outer`; one more, slightly smaller, scaling
+  // makes ||theta|| <= outer hold exactly as computed.
+  const Scalar again = theta.squaredNorm();
+  if (again > outer * outer) theta *= (outer / sqrt(again)) * Scalar(1.0 - 1e-15);
   return true;
 }
 

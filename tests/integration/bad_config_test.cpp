@@ -1,0 +1,77 @@
+// A bad config gets "error: FILE: FIELD: reason", exit code 2, and no output files.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace afc::test {
+namespace {
+
+struct BadCase {
+  const char* name;
+  const char* find;     // text of the good config to replace
+  const char* replace;  // its replacement
+  const char* message;  // expected after "error: FILE: "
+};
+
+const BadCase kCases[] = {
+    {"missing_field", "    learning_rate: 10.0\n", "", "controller.adaptation.learning_rate: missing"},
+    {"ill_typed", "learning_rate: 10.0", "learning_rate: fast",
+     "controller.adaptation.learning_rate: expected a number, got a string"},
+    {"quoted_number", "learning_rate: 10.0", "learning_rate: \"10\"",
+     "controller.adaptation.learning_rate: expected a number, got a string"},
+    {"unknown_key", "    zeta: 2.0\n", "    zeta: 2.0\n    zetta: 1.0\n",
+     "controller.adaptation.zetta: unknown key"},
+    {"zeta_range", "zeta: 2.0", "zeta: 2.5", "controller.adaptation.zeta: must lie in [1, 2]"},
+    {"negative_width", "sets: 5}   # x_02", "sets: 5, width: -1.0}",
+     "controller.memberships.inputs[1].width: must be > 0, got -1"},
+    {"wrong_size", "radii: [30.0, 30.0, 30.0, 15.0]", "radii: [30.0, 15.0]",
+     "controller.adaptation.radii: expected 4 numbers, got 2"},
+    {"bad_algorithm", "algorithm: LN_BOBYQA", "algorithm: LD_LBFGS",
+     "tuning.algorithm: 'LD_LBFGS' is not a derivative-free NLopt algorithm"},
+    {"start_outside_bounds", "{name: learning_rate, min: 1.0,", "{name: learning_rate, min: 11.0,",
+     "tuning.parameters[2]: the controller's value of learning_rate lies outside [min, max]"},
+    {"sample_time", "plant_step: 1.0e-4", "plant_step: 3.0e-5",
+     "controller.sample_time: must be an integer multiple of plant_step"},
+    {"not_hurwitz_q", "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]", "lyapunov_q: [[10.0, 0.0], [0.0, -1.0]]",
+     "controller: lyapunov_q: smallest eigenvalue"},
+    {"yaml_syntax", "plant:\n", "plant: [\n", "line "},
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadConfig : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadConfig, FailsCleanlyWithNoOutput) {
+  const BadCase& c = GetParam();
+  ScratchDir dir(c.name);
+  std::string text = read_text(source_path("tests/data/quick_tune.yaml"));
+  const std::size_t at = text.find(c.find);
+  ASSERT_NE(at, std::string::npos) << "the test's anchor text is gone: " << c.find;
+  text.replace(at, std::string(c.find).size(), c.replace);
+  const auto config = dir.path() / "tune.yaml";
+  write_text(config, text);
+  const auto out = dir.path() / "out";
+
+  const CommandResult r = run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const std::string prefix = "error: " + config.string() + ": ";
+  EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "output written for a bad config";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadConfig, ::testing::ValuesIn(kCases),
+                         [](const auto& test_case) { return std::string(test_case.param.name); });
+
+TEST(BadConfigFile, MissingFileIsReported) {
+  ScratchDir dir("missing");
+  const CommandResult r = run_afc("tune '" + (dir.path() / "nope.yaml").string() + "' --out '" +
+                                      (dir.path() / "out").string() + "'",
+                                  dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.yaml: cannot open for reading"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+}  // namespace
+}  // namespace afc::test

@@ -1,0 +1,66 @@
+// Helpers of the integration tests: scratch directories and running the afc binary.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace afc::test {
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+/// A fresh, empty directory under the system temp dir, removed at scope exit.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("afc-test-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the afc binary with `args` (already shell-quoted), capturing stdout and stderr.
+inline CommandResult run_afc(const std::string& args, const ScratchDir& scratch) {
+  const auto out = scratch.path() / "stdout.txt", err = scratch.path() / "stderr.txt";
+  const std::string command = std::string("'") + AFC_BINARY + "' " + args + " > '" + out.string() +
+                              "' 2> '" + err.string() + "' < /dev/null";
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(AFC_SOURCE_DIR) + "/" + relative;
+}
+
+}  // namespace afc::test
