@@ -51,11 +51,13 @@ nlohmann::json metrics_to_json(const design::Metrics& m, double cost) {
 std::string convergence_csv(const tuning::TuningProblem& problem, const tuning::SearchResult& s) {
   std::ostringstream out;
   out << "evaluation,cost,best_cost";
-  for (const auto& p : problem.parameters) out << "," << p.name;
+  for (const auto& p : problem.parameters)
+    out << "," << p.name;
   out << "\n";
   for (const auto& r : s.history) {
     out << r.evaluation << "," << exact(r.cost) << "," << exact(r.best_cost);
-    for (double v : r.values) out << "," << exact(v);
+    for (double v : r.values)
+      out << "," << exact(v);
     out << "\n";
   }
   return out.str();
@@ -94,7 +96,8 @@ std::string format_metrics(const design::Metrics& m, double cost) {
   out << "  gain_floor_samples: " << m.gain_floor_samples << "\n";
   out << "  saturated_samples: " << m.saturated_samples << "\n";
   out << "  max_parameter_norms:";
-  for (double v : m.max_parameter_norms) out << " " << exact(v);
+  for (double v : m.max_parameter_norms)
+    out << " " << exact(v);
   out << "\n";
   return out.str();
 }
@@ -116,7 +119,8 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
                          colon == std::string::npos ? what : what.substr(colon + 2));
   }
   const tuning::TuningOutcome& o = run.outcome;
-  if (!o.best.valid) throw std::runtime_error("tuning produced no valid controller: " + o.best.failure);
+  if (!o.best.valid)
+    throw std::runtime_error("tuning produced no valid controller: " + o.best.failure);
 
   io::FrozenFile& f = run.frozen;
   f.controller = o.best.design.params;
@@ -125,27 +129,29 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
     tuned[config.problem.parameters[i].name] = o.best_values[i];
   }
-  f.provenance = {{"afc_version", AFC_VERSION},
-                  {"created", utc_now()},
-                  {"config", config.path},
-                  {"config_sha256", config.sha256},
-                  {"example", config.name},
-                  {"optimiser", config.problem.search.algorithm},
-                  {"optimiser_seed", config.problem.search.seed},
-                  {"consequent_seed", config.problem.spec.seed},
-                  {"evaluations", o.search.evaluations},
-                  {"stop_reason", o.search.stop_reason},
-                  {"seconds", o.seconds},
-                  {"tuned_values", tuned},
-                  {"scenario_costs", nlohmann::json::array({metrics_to_json(o.best.metrics, o.best.cost)})},
-                  {"starting_cost", o.initial.cost}};
+  f.provenance = {
+      {"afc_version", AFC_VERSION},
+      {"created", utc_now()},
+      {"config", config.path},
+      {"config_sha256", config.sha256},
+      {"example", config.name},
+      {"optimiser", config.problem.search.algorithm},
+      {"optimiser_seed", config.problem.search.seed},
+      {"consequent_seed", config.problem.spec.seed},
+      {"evaluations", o.search.evaluations},
+      {"stop_reason", o.search.stop_reason},
+      {"seconds", o.seconds},
+      {"tuned_values", tuned},
+      {"scenario_costs", nlohmann::json::array({metrics_to_json(o.best.metrics, o.best.cost)})},
+      {"starting_cost", o.initial.cost}};
   f.scenario = {{"plant", config.plant_json},
                 {"simulation", config.scenario_json},
                 {"cost", cost_to_json(config.problem.weights)}};
 
   std::filesystem::create_directories(out_dir);
   run.params_path = (std::filesystem::path(out_dir) / "params.afc.json").string();
-  io::write_file_atomically((std::filesystem::path(out_dir) / "trace.csv").string(), o.best.trace.to_csv());
+  io::write_file_atomically((std::filesystem::path(out_dir) / "trace.csv").string(),
+                            o.best.trace.to_csv());
   io::write_file_atomically((std::filesystem::path(out_dir) / "convergence.csv").string(),
                             convergence_csv(config.problem, o.search));
   const std::string summary = summary_text(config, o);
@@ -165,7 +171,8 @@ Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   design::Scenario s = read_scenario(scenario.at("simulation"));
   s.sample_time = replay.frozen.controller.sample_time;
   const std::string why = s.validate(plant->state_dimension());
-  if (!why.empty()) scenario.at("simulation").fail(why);
+  if (!why.empty())
+    scenario.at("simulation").fail(why);
   if (plant->state_dimension() != replay.frozen.controller.order) {
     scenario.at("plant").fail("its order does not match the controller's");
   }

@@ -19,10 +19,14 @@ design::Signal read_signal(const JsonField& f) {
                                                   design::Signal::Shape::kSine,
                                                   design::Signal::Shape::kSquare};
   s.shape = kShapes[f.at("shape").choice({"constant", "sine", "square"})];
-  if (auto v = f.find("amplitude")) s.amplitude = v->number();
-  if (auto v = f.find("angular_frequency")) s.angular_frequency = v->positive();
-  if (auto v = f.find("phase")) s.phase = v->number();
-  if (auto v = f.find("offset")) s.offset = v->number();
+  if (auto v = f.find("amplitude"))
+    s.amplitude = v->number();
+  if (auto v = f.find("angular_frequency"))
+    s.angular_frequency = v->positive();
+  if (auto v = f.find("phase"))
+    s.phase = v->number();
+  if (auto v = f.find("offset"))
+    s.offset = v->number();
   return s;
 }
 
@@ -41,10 +45,13 @@ design::MembershipGrid read_grid(const JsonField& f) {
   g.lower = f.at("min").number();
   g.upper = f.at("max").number();
   const long sets = f.at("sets").integer();
-  if (sets < 1 || sets > 64) f.at("sets").fail("must lie in [1, 64]");
+  if (sets < 1 || sets > 64)
+    f.at("sets").fail("must lie in [1, 64]");
   g.sets = static_cast<int>(sets);
-  if (g.sets > 1 && !(g.upper > g.lower)) f.at("max").fail("must exceed min");
-  if (auto w = f.find("width")) g.width = w->positive();
+  if (g.sets > 1 && !(g.upper > g.lower))
+    f.at("max").fail("must exceed min");
+  if (auto w = f.find("width"))
+    g.width = w->positive();
   return g;
 }
 
@@ -80,17 +87,21 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
     spec.grids.push_back(read_grid(inputs.element(j)));
     rules *= spec.grids.back().sets;
   }
-  if (rules > 1e6) inputs.fail("the full grid would have more than 1e6 rules");
+  if (rules > 1e6)
+    inputs.fail("the full grid would have more than 1e6 rules");
 
   const JsonField init = c.at("initial_consequents");
   init.require_only({"seed", "range", "gain_range"});
   const long seed = init.at("seed").integer();
-  if (seed < 0) init.at("seed").fail("must be >= 0");
+  if (seed < 0)
+    init.at("seed").fail("must be >= 0");
   spec.seed = static_cast<std::uint64_t>(seed);
   const Eigen::VectorXd range = init.at("range").vector(2);
   const Eigen::VectorXd gain = init.at("gain_range").vector(2);
-  if (!(range[1] >= range[0])) init.at("range").fail("needs [low, high] with low <= high");
-  if (!(gain[1] >= gain[0])) init.at("gain_range").fail("needs [low, high] with low <= high");
+  if (!(range[1] >= range[0]))
+    init.at("range").fail("needs [low, high] with low <= high");
+  if (!(gain[1] >= gain[0]))
+    init.at("gain_range").fail("needs [low, high] with low <= high");
   spec.consequent_low = range[0];
   spec.consequent_high = range[1];
   spec.gain_low = gain[0];
@@ -103,22 +114,27 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
               : runtime::AdaptationLaw::kGeneralizedProjection;
   b.learning_rate = a.at("learning_rate").positive();
   b.zeta = a.at("zeta").number();
-  if (!(b.zeta >= 1.0 && b.zeta <= 2.0)) a.at("zeta").fail("must lie in [1, 2]");
+  if (!(b.zeta >= 1.0 && b.zeta <= 2.0))
+    a.at("zeta").fail("must lie in [1, 2]");
   b.radii = a.at("radii").vector(order + 2);
   for (Eigen::Index k = 0; k < b.radii.size(); ++k) {
-    if (!(b.radii[k] > 0.0)) a.at("radii").element(static_cast<std::size_t>(k)).fail("must be > 0");
+    if (!(b.radii[k] > 0.0))
+      a.at("radii").element(static_cast<std::size_t>(k)).fail("must be > 0");
   }
-  if (auto clip = a.find("clip_to_outer_radius")) b.clip_to_outer_radius = clip->boolean();
+  if (auto clip = a.find("clip_to_outer_radius"))
+    b.clip_to_outer_radius = clip->boolean();
 
   const JsonField r = c.at("robust");
   r.require_only({"switching_gain", "boundary_layer"});
   b.switching_gain = r.at("switching_gain").number_at_least(0.0);
-  if (auto bl = r.find("boundary_layer")) b.boundary_layer = bl->number_at_least(0.0);
+  if (auto bl = r.find("boundary_layer"))
+    b.boundary_layer = bl->number_at_least(0.0);
 
   const JsonField bh = c.at("b_hat");
   bh.require_only({"floor", "projection"});
   b.b_hat_floor = bh.at("floor").positive();
-  if (auto proj = bh.find("projection")) b.b_hat_projection = proj->boolean();
+  if (auto proj = bh.find("projection"))
+    b.b_hat_projection = proj->boolean();
 
   const JsonField np = c.at("nominal_point");
   np.require_only({"policy", "x0", "u0"});
@@ -131,7 +147,8 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
     b.fixed_x0 = np.at("x0").vector(order);
     b.fixed_u0 = np.at("u0").number();
   }
-  if (auto limit = c.find("output_limit")) b.output_limit = limit->positive();
+  if (auto limit = c.find("output_limit"))
+    b.output_limit = limit->positive();
   return spec;
 }
 
@@ -140,10 +157,12 @@ tuning::TunableParameter read_tunable(const JsonField& f) {
   tuning::TunableParameter p;
   p.name = f.at("name").string();
   bool known = false;
-  for (const auto& n : tuning::tunable_names()) known = known || n == p.name;
+  for (const auto& n : tuning::tunable_names())
+    known = known || n == p.name;
   if (!known) {
     std::string list;
-    for (const auto& n : tuning::tunable_names()) list += (list.empty() ? "" : ", ") + n;
+    for (const auto& n : tuning::tunable_names())
+      list += (list.empty() ? "" : ", ") + n;
     f.at("name").fail("unknown tunable '" + p.name + "' (known: " + list + ")");
   }
   p.lower = f.at("min").number();
@@ -152,7 +171,8 @@ tuning::TunableParameter read_tunable(const JsonField& f) {
     p.scale = s->choice({"linear", "log"}) == 0 ? tuning::Scale::kLinear : tuning::Scale::kLog;
   }
   const std::string why = p.validate();
-  if (!why.empty()) f.fail(why);
+  if (!why.empty())
+    f.fail(why);
   return p;
 }
 
@@ -165,7 +185,8 @@ std::shared_ptr<const design::Plant> read_plant(const JsonField& plant) {
   p.cart_mass = plant.at("cart_mass").positive();
   p.pole_mass = plant.at("pole_mass").positive();
   p.half_length = plant.at("half_length").positive();
-  if (auto g = plant.find("gravity")) p.gravity = g->positive();
+  if (auto g = plant.find("gravity"))
+    p.gravity = g->positive();
   return std::make_shared<design::InvertedPendulum>(p);
 }
 
@@ -190,9 +211,12 @@ design::Scenario read_scenario(const JsonField& f) {
   if (s.reference.shape == design::Signal::Shape::kSquare) {
     f.at("reference").at("shape").fail("a reference must be differentiable (constant or sine)");
   }
-  if (auto d = f.find("disturbance")) s.disturbance = read_signal(*d);
-  if (auto t = f.find("transient")) s.transient = t->number_at_least(0.0);
-  if (auto b = f.find("divergence_bound")) s.divergence_bound = b->positive();
+  if (auto d = f.find("disturbance"))
+    s.disturbance = read_signal(*d);
+  if (auto t = f.find("transient"))
+    s.transient = t->number_at_least(0.0);
+  if (auto b = f.find("divergence_bound"))
+    s.divergence_bound = b->positive();
   return s;
 }
 
@@ -210,13 +234,17 @@ tuning::CostWeights read_cost(const JsonField& f) {
   f.require_only({"ise_weight", "effort_weight", "divergence_penalty"});
   tuning::CostWeights w;
   w.ise = f.at("ise_weight").number_at_least(0.0);
-  if (auto e = f.find("effort_weight")) w.effort = e->number_at_least(0.0);
-  if (auto p = f.find("divergence_penalty")) w.divergence_penalty = p->positive();
+  if (auto e = f.find("effort_weight"))
+    w.effort = e->number_at_least(0.0);
+  if (auto p = f.find("divergence_penalty"))
+    w.divergence_penalty = p->positive();
   return w;
 }
 
 nlohmann::json cost_to_json(const tuning::CostWeights& w) {
-  return {{"ise_weight", w.ise}, {"effort_weight", w.effort}, {"divergence_penalty", w.divergence_penalty}};
+  return {{"ise_weight", w.ise},
+          {"effort_weight", w.effort},
+          {"divergence_penalty", w.divergence_penalty}};
 }
 
 TuneConfig load_tune_config(const std::string& path) {
@@ -226,10 +254,13 @@ TuneConfig load_tune_config(const std::string& path) {
   config.sha256 = io::sha256_hex(text);
   const nlohmann::json tree = parse_yaml_as_json(text, path);
   const JsonField root(tree, path);
-  if (!tree.is_object()) root.fail("expected a mapping at the top level");
+  if (!tree.is_object())
+    root.fail("expected a mapping at the top level");
   root.require_only({"format", "version", "name", "plant", "scenario", "controller", "tuning"});
-  if (root.at("format").string() != "afc-tune") root.at("format").fail("expected \"afc-tune\"");
-  if (root.at("version").integer() != 1) root.at("version").fail("only version 1 is supported");
+  if (root.at("format").string() != "afc-tune")
+    root.at("format").fail("expected \"afc-tune\"");
+  if (root.at("version").integer() != 1)
+    root.at("version").fail("only version 1 is supported");
   config.name = root.at("name").string();
 
   tuning::TuningProblem& problem = config.problem;
@@ -252,33 +283,40 @@ TuneConfig load_tune_config(const std::string& path) {
   t.require_only({"algorithm", "max_evaluations", "seed", "initial_step", "cost", "parameters"});
   problem.search.algorithm = t.at("algorithm").string();
   if (!tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
-    t.at("algorithm").fail("'" + problem.search.algorithm +
-                           "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
-                           "GN_CRS2_LM)");
+    t.at("algorithm")
+        .fail("'" + problem.search.algorithm +
+              "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
+              "GN_CRS2_LM)");
   }
   const long evals = t.at("max_evaluations").integer();
-  if (evals < 1 || evals > 1000000) t.at("max_evaluations").fail("must lie in [1, 1000000]");
+  if (evals < 1 || evals > 1000000)
+    t.at("max_evaluations").fail("must lie in [1, 1000000]");
   problem.search.max_evaluations = static_cast<int>(evals);
   if (auto s = t.find("seed")) {
     const long seed = s->integer();
-    if (seed < 0) s->fail("must be >= 0");
+    if (seed < 0)
+      s->fail("must be >= 0");
     problem.search.seed = static_cast<unsigned>(seed);
   }
-  if (auto s = t.find("initial_step")) problem.search.initial_step = s->positive();
+  if (auto s = t.find("initial_step"))
+    problem.search.initial_step = s->positive();
   problem.weights = read_cost(t.at("cost"));
   const JsonField params = t.at("parameters");
-  if (params.size() == 0) params.fail("name at least one parameter to tune");
+  if (params.size() == 0)
+    params.fail("name at least one parameter to tune");
   for (std::size_t i = 0; i < params.size(); ++i) {
     const JsonField item = params.element(i);
     tuning::TunableParameter p = read_tunable(item);
     for (const auto& other : problem.parameters) {
-      if (other.name == p.name) item.at("name").fail("'" + p.name + "' is listed twice");
+      if (other.name == p.name)
+        item.at("name").fail("'" + p.name + "' is listed twice");
     }
     const double start = tuning::tunable_value(problem.spec, p.name);
     if (!(start >= p.lower && start <= p.upper)) {
       item.fail("the controller's value of " + p.name + " lies outside [min, max]");
     }
-    if (p.name == "zeta" && (p.lower < 1.0 || p.upper > 2.0)) item.fail("zeta must stay in [1, 2]");
+    if (p.name == "zeta" && (p.lower < 1.0 || p.upper > 2.0))
+      item.fail("zeta must stay in [1, 2]");
     problem.parameters.push_back(p);
   }
   // The starting design must be sound before anything runs (no output is written otherwise).

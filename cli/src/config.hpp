@@ -3,9 +3,8 @@
 #pragma once
 
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "afc/design/plants/plant.hpp"
 #include "afc/design/sim/scenario.hpp"
@@ -16,8 +15,8 @@ namespace afc::cli {
 
 struct TuneConfig {
   std::string path;
-  std::string name;         ///< the example's name
-  std::string sha256;       ///< of the config file's bytes (provenance)
+  std::string name;    ///< the example's name
+  std::string sha256;  ///< of the config file's bytes (provenance)
   tuning::TuningProblem problem;
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)

@@ -56,8 +56,10 @@ int main(int argc, char** argv) {
     return code == 0 ? afc::cli::kExitOk : afc::cli::kExitBadInput;
   }
   try {
-    if (*tune) return run_tune(config, out);
-    if (*simulate) return run_simulate(params, trace);
+    if (*tune)
+      return run_tune(config, out);
+    if (*simulate)
+      return run_simulate(params, trace);
   } catch (const afc::io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return afc::cli::kExitBadInput;

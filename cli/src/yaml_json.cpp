@@ -15,21 +15,30 @@ namespace {
 
 nlohmann::json scalar_to_json(const YAML::Node& node) {
   const std::string& text = node.Scalar();
-  if (node.Tag() == "!") return text;  // quoted: always a string
+  if (node.Tag() == "!")
+    return text;  // quoted: always a string
   static const std::regex kInteger(R"([-+]?[0-9]+)");
   static const std::regex kFloat(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-  if (text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL") return nullptr;
-  if (text == "true" || text == "True" || text == "TRUE") return true;
-  if (text == "false" || text == "False" || text == "FALSE") return false;
+  if (text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL")
+    return nullptr;
+  if (text == "true" || text == "True" || text == "TRUE")
+    return true;
+  if (text == "false" || text == "False" || text == "FALSE")
+    return false;
   if (std::regex_match(text, kInteger)) {
     errno = 0;
     const long long v = std::strtoll(text.c_str(), nullptr, 10);
-    if (errno == 0) return v;
+    if (errno == 0)
+      return v;
   }
-  if (std::regex_match(text, kFloat)) return std::strtod(text.c_str(), nullptr);
-  if (text == ".inf" || text == "+.inf" || text == ".Inf") return std::numeric_limits<double>::infinity();
-  if (text == "-.inf" || text == "-.Inf") return -std::numeric_limits<double>::infinity();
-  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  if (std::regex_match(text, kFloat))
+    return std::strtod(text.c_str(), nullptr);
+  if (text == ".inf" || text == "+.inf" || text == ".Inf")
+    return std::numeric_limits<double>::infinity();
+  if (text == "-.inf" || text == "-.Inf")
+    return -std::numeric_limits<double>::infinity();
+  if (text == ".nan" || text == ".NaN" || text == ".NAN")
+    return std::numeric_limits<double>::quiet_NaN();
   return text;
 }
 
@@ -42,7 +51,8 @@ nlohmann::json to_json(const YAML::Node& node, const std::string& source) {
       return scalar_to_json(node);
     case YAML::NodeType::Sequence: {
       nlohmann::json a = nlohmann::json::array();
-      for (const auto& item : node) a.push_back(to_json(item, source));
+      for (const auto& item : node)
+        a.push_back(to_json(item, source));
       return a;
     }
     case YAML::NodeType::Map: {
@@ -50,8 +60,8 @@ nlohmann::json to_json(const YAML::Node& node, const std::string& source) {
       for (const auto& kv : node) {
         const std::string key = kv.first.as<std::string>();
         if (o.contains(key)) {
-          throw io::InputError(source, key,
-                               "duplicate key (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+          throw io::InputError(
+              source, key, "duplicate key (line " + std::to_string(kv.first.Mark().line + 1) + ")");
         }
         o[key] = to_json(kv.second, source);
       }

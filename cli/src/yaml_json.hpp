@@ -1,9 +1,8 @@
 // YAML configs are read as JSON trees, so that configs and frozen files share one strict reader.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace afc::cli {
 

@@ -20,13 +20,17 @@ double portable_uniform(std::mt19937_64& engine, double low, double high) {
 }  // namespace
 
 runtime::InputPartition make_partition(const MembershipGrid& grid) {
-  if (grid.sets < 1) throw std::invalid_argument("sets: must be >= 1");
-  if (!(grid.upper > grid.lower) && grid.sets > 1) throw std::invalid_argument("max: must exceed min");
-  if (grid.width < 0.0) throw std::invalid_argument("width: must be >= 0");
+  if (grid.sets < 1)
+    throw std::invalid_argument("sets: must be >= 1");
+  if (!(grid.upper > grid.lower) && grid.sets > 1)
+    throw std::invalid_argument("max: must exceed min");
+  if (grid.width < 0.0)
+    throw std::invalid_argument("width: must be >= 0");
   runtime::InputPartition p;
   const double spacing = grid.sets > 1 ? (grid.upper - grid.lower) / (grid.sets - 1) : 1.0;
   const double width = grid.width > 0.0 ? grid.width : spacing;
-  if (!(width > 0.0)) throw std::invalid_argument("width: must be > 0");
+  if (!(width > 0.0))
+    throw std::invalid_argument("width: must be > 0");
   for (int k = 0; k < grid.sets; ++k) {
     p.centres.push_back(grid.sets > 1 ? grid.lower + k * spacing : 0.5 * (grid.lower + grid.upper));
     p.widths.push_back(width);
@@ -39,7 +43,8 @@ GpRobustFnnDesign design_gp_robust_fnn(const GpRobustFnnSpec& spec) {
   runtime::GpRobustFnnParams& p = out.params;
   p = spec.base;
   const int n = p.order;
-  if (n < 1) throw std::invalid_argument("order: must be >= 1");
+  if (n < 1)
+    throw std::invalid_argument("order: must be >= 1");
   if (static_cast<int>(spec.grids.size()) != n + 1) {
     throw std::invalid_argument("memberships.inputs: expected n + 1 = " + std::to_string(n + 1) +
                                 " grids");
@@ -50,15 +55,18 @@ GpRobustFnnDesign design_gp_robust_fnn(const GpRobustFnnSpec& spec) {
   p.lyapunov_q = spec.q;
   const Eigen::MatrixXd lambda = runtime::companion_matrix(p.kappa);
   const LyapunovResult lyap = solve_continuous_lyapunov(lambda, spec.q);
-  if (!lyap.ok()) throw std::runtime_error("lyapunov_q: " + lyap.reason);
+  if (!lyap.ok())
+    throw std::runtime_error("lyapunov_q: " + lyap.reason);
   p.lyapunov_p = lyap.x;
 
   out.certificate.relative_residual = lyap.relative_residual;
   out.certificate.lambda_max_real_part = lyap.spectral_abscissa;
   const lmi::DefinitenessCheck q_check = lmi::check_positive_definite(spec.q);
-  if (!q_check.holds) throw std::invalid_argument("lyapunov_q: " + q_check.reason);
+  if (!q_check.holds)
+    throw std::invalid_argument("lyapunov_q: " + q_check.reason);
   const lmi::DefinitenessCheck p_check = lmi::check_positive_definite(p.lyapunov_p);
-  if (!p_check.holds) throw std::runtime_error("P: " + p_check.reason + " (is Lambda Hurwitz?)");
+  if (!p_check.holds)
+    throw std::runtime_error("P: " + p_check.reason + " (is Lambda Hurwitz?)");
   out.certificate.p_min_eigenvalue = p_check.min_eigenvalue;
   out.certificate.q_min_eigenvalue = q_check.min_eigenvalue;
 

@@ -39,7 +39,8 @@ std::vector<std::complex<double>> schur_eigenvalues(const Eigen::MatrixXd& t,
     const double a = t(b.start, b.start), bb = t(b.start, b.start + 1);
     const double c = t(b.start + 1, b.start), d = t(b.start + 1, b.start + 1);
     const double half_trace = 0.5 * (a + d);
-    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * (a - d) * (a - d) + bb * c));
+    const std::complex<double> disc =
+        std::sqrt(std::complex<double>(0.25 * (a - d) * (a - d) + bb * c));
     eig.push_back(half_trace + disc);
     eig.push_back(half_trace - disc);
   }
@@ -49,7 +50,8 @@ std::vector<std::complex<double>> schur_eigenvalues(const Eigen::MatrixXd& t,
 // Solves T^T Y + Y T = C for quasi-upper-triangular T and symmetric C, block by block in the
 // order that makes every term on the right-hand side known (row blocks k ascending, column
 // blocks l >= k ascending; the lower triangle is filled by symmetry as it is computed).
-Eigen::MatrixXd solve_quasi_triangular(const Eigen::MatrixXd& t, const std::vector<DiagonalBlock>& blocks,
+Eigen::MatrixXd solve_quasi_triangular(const Eigen::MatrixXd& t,
+                                       const std::vector<DiagonalBlock>& blocks,
                                        const Eigen::MatrixXd& c) {
   const Eigen::Index n = t.rows();
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, n);
@@ -58,8 +60,10 @@ Eigen::MatrixXd solve_quasi_triangular(const Eigen::MatrixXd& t, const std::vect
     for (std::size_t bl = bk; bl < blocks.size(); ++bl) {
       const Eigen::Index sl = blocks[bl].start, q = blocks[bl].size;
       Eigen::MatrixXd rhs = c.block(sk, sl, p, q);
-      if (sk > 0) rhs.noalias() -= t.block(0, sk, sk, p).transpose() * y.block(0, sl, sk, q);
-      if (sl > 0) rhs.noalias() -= y.block(sk, 0, p, sl) * t.block(0, sl, sl, q);
+      if (sk > 0)
+        rhs.noalias() -= t.block(0, sk, sk, p).transpose() * y.block(0, sl, sk, q);
+      if (sl > 0)
+        rhs.noalias() -= y.block(sk, 0, p, sl) * t.block(0, sl, sl, q);
       // T_kk^T Z + Z T_ll = rhs as a (pq x pq) Kronecker system on vec(Z) (column-major).
       Eigen::MatrixXd kron = Eigen::MatrixXd::Zero(p * q, p * q);
       for (Eigen::Index col = 0; col < q; ++col) {
@@ -69,10 +73,12 @@ Eigen::MatrixXd solve_quasi_triangular(const Eigen::MatrixXd& t, const std::vect
           kron.block(col * p, i * p, p, p).diagonal().array() += t(sl + i, sl + col);
         }
       }
-      const Eigen::VectorXd z = kron.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), p * q));
+      const Eigen::VectorXd z =
+          kron.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), p * q));
       const Eigen::Map<const Eigen::MatrixXd> zm(z.data(), p, q);
       y.block(sk, sl, p, q) = zm;
-      if (bl != bk) y.block(sl, sk, q, p) = zm.transpose();
+      if (bl != bk)
+        y.block(sl, sk, q, p) = zm.transpose();
     }
   }
   return y;
@@ -150,7 +156,8 @@ LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::
     const Eigen::MatrixXd r = a.transpose() * x + x * a + q;
     const Eigen::MatrixXd candidate = x + solve(0.5 * (r + r.transpose()));
     const double candidate_residual = continuous_lyapunov_residual(a, q, candidate);
-    if (!(candidate_residual < residual)) break;
+    if (!(candidate_residual < residual))
+      break;
     x = candidate;
     residual = candidate_residual;
     result.refinement_steps = step + 1;

@@ -7,24 +7,33 @@
 namespace afc::design {
 
 std::string Scenario::validate(int state_dimension) const {
-  if (!(duration > 0.0) || !std::isfinite(duration)) return "duration: must be > 0";
-  if (!(plant_step > 0.0) || !std::isfinite(plant_step)) return "plant_step: must be > 0";
-  if (!(sample_time > 0.0) || !std::isfinite(sample_time)) return "sample_time: must be > 0";
+  if (!(duration > 0.0) || !std::isfinite(duration))
+    return "duration: must be > 0";
+  if (!(plant_step > 0.0) || !std::isfinite(plant_step))
+    return "plant_step: must be > 0";
+  if (!(sample_time > 0.0) || !std::isfinite(sample_time))
+    return "sample_time: must be > 0";
   const double ratio = sample_time / plant_step;
   if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
     return "sample_time: must be an integer multiple of plant_step";
   }
-  if (duration / plant_step > 1e9) return "duration: more than 1e9 plant steps";
+  if (duration / plant_step > 1e9)
+    return "duration: more than 1e9 plant steps";
   if (initial_state.size() != state_dimension) {
     return "initial_state: expected " + std::to_string(state_dimension) + " values";
   }
-  if (!initial_state.allFinite()) return "initial_state: must be finite";
-  if (!(transient >= 0.0)) return "transient: must be >= 0";
-  if (!(divergence_bound > 0.0)) return "divergence_bound: must be > 0";
+  if (!initial_state.allFinite())
+    return "initial_state: must be finite";
+  if (!(transient >= 0.0))
+    return "transient: must be >= 0";
+  if (!(divergence_bound > 0.0))
+    return "divergence_bound: must be > 0";
   return {};
 }
 
-long Scenario::substeps() const { return std::lround(sample_time / plant_step); }
+long Scenario::substeps() const {
+  return std::lround(sample_time / plant_step);
+}
 
 long Scenario::samples() const {
   return static_cast<long>(std::floor(duration / sample_time + 1e-9));
@@ -32,7 +41,8 @@ long Scenario::samples() const {
 
 std::string Trace::to_csv() const {
   std::ostringstream out;
-  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    out << (c ? "," : "") << columns[c];
   out << "\n";
   char buffer[32];
   for (const auto& row : rows) {

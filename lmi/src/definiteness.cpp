@@ -18,9 +18,10 @@ DefinitenessCheck check_positive_definite(const Eigen::MatrixXd& m, double margi
   }
   out.asymmetry = (m - m.transpose()).norm() / std::max(1.0, m.norm());
   const Eigen::MatrixXd symmetric = 0.5 * (m + m.transpose());
-  out.min_eigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly)
-                           .eigenvalues()
-                           .minCoeff();
+  out.min_eigenvalue =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .minCoeff();
   if (out.asymmetry > 1e-12) {
     out.reason = "is not symmetric";
   } else if (!(out.min_eigenvalue > margin)) {

@@ -41,7 +41,8 @@ double residual_of_random_problem(int n, unsigned seed) {
   std::normal_distribution<double> normal;
   Eigen::MatrixXd a(n, n), m(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a(i, j) = normal(rng), m(i, j) = normal(rng);
+    for (int j = 0; j < n; ++j)
+      a(i, j) = normal(rng), m(i, j) = normal(rng);
   // Shift to make A stable (and non-normal, with complex eigenvalues).
   const double abscissa = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().real().maxCoeff();
   a -= (abscissa + 0.5) * Eigen::MatrixXd::Identity(n, n);
@@ -71,11 +72,13 @@ TEST(Lyapunov, ReportsSingularAndInvalidProblems) {
 
   EXPECT_EQ(solve_continuous_lyapunov(Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 2)).status,
             SolveStatus::kInvalidInput);
-  EXPECT_EQ(solve_continuous_lyapunov(Eigen::Matrix2d::Identity() * -1, Eigen::Matrix3d::Identity()).status,
+  EXPECT_EQ(solve_continuous_lyapunov(Eigen::Matrix2d::Identity() * -1, Eigen::Matrix3d::Identity())
+                .status,
             SolveStatus::kInvalidInput);
   Eigen::Matrix2d bad = -Eigen::Matrix2d::Identity();
   bad(0, 1) = NAN;
-  EXPECT_EQ(solve_continuous_lyapunov(bad, Eigen::Matrix2d::Identity()).status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(solve_continuous_lyapunov(bad, Eigen::Matrix2d::Identity()).status,
+            SolveStatus::kInvalidInput);
   const Eigen::Matrix2d asymmetric = (Eigen::Matrix2d() << 1, 2, 0, 1).finished();
   EXPECT_EQ(solve_continuous_lyapunov(-Eigen::Matrix2d::Identity(), asymmetric).status,
             SolveStatus::kInvalidInput);
@@ -83,7 +86,8 @@ TEST(Lyapunov, ReportsSingularAndInvalidProblems) {
 
 TEST(Lyapunov, UnstableButNonsingularStillSolvesAndSaysSo) {
   // Lemma 1 only ties P > 0 to a Hurwitz A; the equation itself is solvable for A = I.
-  const LyapunovResult r = solve_continuous_lyapunov(Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Identity());
+  const LyapunovResult r =
+      solve_continuous_lyapunov(Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Identity());
   ASSERT_TRUE(r.ok());
   EXPECT_GT(r.spectral_abscissa, 0.0);
   EXPECT_NEAR(r.x(0, 0), -0.5, 1e-15);

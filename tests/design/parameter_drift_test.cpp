@@ -11,7 +11,9 @@
 namespace afc::design {
 namespace {
 
-Eigen::VectorXd initial_state() { return (Eigen::VectorXd(4) << 1.0, 1.0, 0.5, 0.5).finished(); }
+Eigen::VectorXd initial_state() {
+  return (Eigen::VectorXd(4) << 1.0, 1.0, 0.5, 0.5).finished();
+}
 
 TEST(ParameterDrift, GradientLawMatchesTheClosedForms) {
   ParameterDriftLoop loop;  // a = (1, 1), gamma = 1/14, gradient law
@@ -21,7 +23,8 @@ TEST(ParameterDrift, GradientLawMatchesTheClosedForms) {
   long step = 0;
   for (double t_check : {1.0, 10.0, 100.0}) {
     const long target = std::lround(t_check / h);
-    for (; step < target; ++step) rk4_step(loop, static_cast<double>(step) * h, h, s, w);
+    for (; step < target; ++step)
+      rk4_step(loop, static_cast<double>(step) * h, h, s, w);
     const double x = std::pow(1.0 + t_check, -3.0 / 7.0);
     const double a_hat = 0.5 * std::pow(1.0 + t_check, 1.0 / 7.0);
     for (int i = 0; i < 2; ++i) {
@@ -34,7 +37,8 @@ TEST(ParameterDrift, GradientLawMatchesTheClosedForms) {
 }
 
 // Largest ||a_hat(t)|| over t in [0, horizon] under the generalized projection law.
-double largest_estimate_norm(double zeta, double m_a, double h, double horizon, Eigen::VectorXd* end) {
+double largest_estimate_norm(double zeta, double m_a, double h, double horizon,
+                             Eigen::VectorXd* end) {
   ParameterDriftLoop loop;
   loop.law = runtime::AdaptationLaw::kGeneralizedProjection;
   loop.band = {m_a, zeta};
@@ -45,9 +49,11 @@ double largest_estimate_norm(double zeta, double m_a, double h, double horizon, 
   for (long step = 0; step < steps; ++step) {
     rk4_step(loop, static_cast<double>(step) * h, h, s, w);
     largest = std::max(largest, std::hypot(s[2], s[3]));
-    if (!s.allFinite()) return INFINITY;
+    if (!s.allFinite())
+      return INFINITY;
   }
-  if (end) *end = s;
+  if (end)
+    *end = s;
   return largest;
 }
 

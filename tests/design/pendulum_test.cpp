@@ -1,8 +1,8 @@
-#include "afc/design/plants/inverted_pendulum.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "afc/design/plants/inverted_pendulum.hpp"
 
 namespace afc::design {
 namespace {

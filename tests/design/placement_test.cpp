@@ -16,12 +16,15 @@ TEST(Placement, DoublePoleAtMinusOneGivesSeed000Gains) {
 }
 
 TEST(Placement, CompanionMatrixHasThePoles) {
-  const std::vector<std::complex<double>> poles = {{-1.0, 2.0}, {-1.0, -2.0}, {-3.0, 0.0}, {-0.5, 0.0}};
+  const std::vector<std::complex<double>> poles = {
+      {-1.0, 2.0}, {-1.0, -2.0}, {-3.0, 0.0}, {-0.5, 0.0}};
   const Eigen::VectorXd kappa = companion_gains_from_poles(poles);
-  Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(runtime::companion_matrix(kappa)).eigenvalues();
+  Eigen::VectorXcd eig =
+      Eigen::EigenSolver<Eigen::MatrixXd>(runtime::companion_matrix(kappa)).eigenvalues();
   for (const auto& p : poles) {
     double nearest = 1e9;
-    for (Eigen::Index i = 0; i < eig.size(); ++i) nearest = std::min(nearest, std::abs(eig[i] - p));
+    for (Eigen::Index i = 0; i < eig.size(); ++i)
+      nearest = std::min(nearest, std::abs(eig[i] - p));
     EXPECT_LT(nearest, 1e-12);
   }
 }

@@ -30,7 +30,9 @@ class DoubleIntegrator final : public CompanionPlant {
 struct ScheduledInput {
   double sample_time = 0.1;
   long k = 0;
-  double step(const double*, const double*) noexcept { return (k++ * sample_time < 0.5) ? 1.0 : -1.0; }
+  double step(const double*, const double*) noexcept {
+    return (k++ * sample_time < 0.5) ? 1.0 : -1.0;
+  }
   std::uint32_t faults() const { return 0; }
   Eigen::Index parameter_block_count() const { return 0; }
   double consequent_norm(Eigen::Index) const { return 0.0; }
@@ -123,7 +125,8 @@ TEST(Simulator, PendulumClosedLoopIsDeterministicAndRespectsTheProjectionBounds)
   EXPECT_EQ(a.ise, b.ise);
   EXPECT_EQ(a.max_abs_u, b.max_abs_u);
   EXPECT_FALSE(a.diverged);
-  for (int k = 0; k < 4; ++k) EXPECT_LE(a.max_parameter_norms[k], 2.0 * spec.base.radii[k]);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_LE(a.max_parameter_norms[k], 2.0 * spec.base.radii[k]);
 }
 
 }  // namespace

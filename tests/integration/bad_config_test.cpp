@@ -14,7 +14,8 @@ struct BadCase {
 };
 
 const BadCase kCases[] = {
-    {"missing_field", "    learning_rate: 10.0\n", "", "controller.adaptation.learning_rate: missing"},
+    {"missing_field", "    learning_rate: 10.0\n", "",
+     "controller.adaptation.learning_rate: missing"},
     {"ill_typed", "learning_rate: 10.0", "learning_rate: fast",
      "controller.adaptation.learning_rate: expected a number, got a string"},
     {"quoted_number", "learning_rate: 10.0", "learning_rate: \"10\"",
@@ -32,12 +33,14 @@ const BadCase kCases[] = {
      "tuning.parameters[2]: the controller's value of learning_rate lies outside [min, max]"},
     {"sample_time", "plant_step: 1.0e-4", "plant_step: 3.0e-5",
      "controller.sample_time: must be an integer multiple of plant_step"},
-    {"not_hurwitz_q", "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]", "lyapunov_q: [[10.0, 0.0], [0.0, -1.0]]",
-     "controller: lyapunov_q: smallest eigenvalue"},
+    {"not_hurwitz_q", "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]",
+     "lyapunov_q: [[10.0, 0.0], [0.0, -1.0]]", "controller: lyapunov_q: smallest eigenvalue"},
     {"yaml_syntax", "plant:\n", "plant: [\n", "line "},
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class BadConfig : public ::testing::TestWithParam<BadCase> {};
 
@@ -52,7 +55,8 @@ TEST_P(BadConfig, FailsCleanlyWithNoOutput) {
   write_text(config, text);
   const auto out = dir.path() / "out";
 
-  const CommandResult r = run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", dir);
+  const CommandResult r =
+      run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const std::string prefix = "error: " + config.string() + ": ";
   EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;

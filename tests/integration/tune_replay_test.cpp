@@ -12,8 +12,8 @@ namespace {
 TEST(TuneReplay, ReplayOfTheFrozenFileReproducesTheTunedRunExactly) {
   test::ScratchDir dir("replay");
   std::ostringstream log;
-  const TuneRun run = tune_to_directory(test::source_path("tests/data/quick_tune.yaml"),
-                                        dir.path().string(), log);
+  const TuneRun run =
+      tune_to_directory(test::source_path("tests/data/quick_tune.yaml"), dir.path().string(), log);
   for (const char* name : {"params.afc.json", "trace.csv", "convergence.csv", "summary.txt"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / name)) << name;
   }
@@ -41,8 +41,8 @@ TEST(TuneReplay, ReplayOfTheFrozenFileReproducesTheTunedRunExactly) {
 TEST(TuneReplay, EditingOneDigitMakesLoadingFailOnTheChecksum) {
   test::ScratchDir dir("digit");
   std::ostringstream log;
-  const TuneRun run = tune_to_directory(test::source_path("tests/data/quick_tune.yaml"),
-                                        dir.path().string(), log);
+  const TuneRun run =
+      tune_to_directory(test::source_path("tests/data/quick_tune.yaml"), dir.path().string(), log);
   std::string text = test::read_text(run.params_path);
   const std::size_t at = text.find("\"switching_gain\": ");
   ASSERT_NE(at, std::string::npos);
@@ -52,7 +52,8 @@ TEST(TuneReplay, EditingOneDigitMakesLoadingFailOnTheChecksum) {
 
   const test::CommandResult r = test::run_afc("simulate '" + run.params_path + "'", dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("error: " + run.params_path + ": checksum: mismatch"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: " + run.params_path + ": checksum: mismatch"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(r.out.empty());
 }
 
@@ -61,8 +62,9 @@ TEST(TuneReplay, DefaultExampleThroughTheBinaryAsReadmeRunsIt) {
   // then replay the frozen file; the replay prints exactly the tuned run's metrics.
   test::ScratchDir dir("demo");
   const std::string out = (dir.path() / "out").string();
-  const test::CommandResult tune =
-      test::run_afc("tune '" + test::source_path("examples/seed000_pendulum/tune.yaml") + "' --out '" + out + "'", dir);
+  const test::CommandResult tune = test::run_afc(
+      "tune '" + test::source_path("examples/seed000_pendulum/tune.yaml") + "' --out '" + out + "'",
+      dir);
   ASSERT_EQ(tune.exit_code, 0) << tune.err;
   const test::CommandResult sim = test::run_afc("simulate '" + out + "/params.afc.json'", dir);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;

@@ -83,30 +83,38 @@ TEST(FrozenFile, StrictChecksAfterTheChecksum) {
   };
   EXPECT_NE(edited([](auto& j) { j["version"] = 2; }).find("version: version 2 is not supported"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["extra"] = 1; }).find("controller.extra: unknown key"),
+  EXPECT_NE(
+      edited([](auto& j) { j["controller"]["extra"] = 1; }).find("controller.extra: unknown key"),
+      std::string::npos);
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["adaptation"].erase("zeta");
+            }).find("controller.adaptation.zeta: missing"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["adaptation"].erase("zeta"); })
-                .find("controller.adaptation.zeta: missing"),
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["adaptation"]["zeta"] = 2.5;
+            }).find("controller.adaptation.zeta: must lie in [1, 2]"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["adaptation"]["zeta"] = 2.5; })
-                .find("controller.adaptation.zeta: must lie in [1, 2]"),
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["P"][0][0] = 16.0;
+            }).find("controller.P: does not solve"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["P"][0][0] = 16.0; })
-                .find("controller.P: does not solve"),
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["P"] = {{1.0, 2.0}, {2.0, 1.0}};
+            }).find("controller.P: is not positive definite"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["P"] = {{1.0, 2.0}, {2.0, 1.0}}; })
-                .find("controller.P: is not positive definite"),
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["memberships"]["inputs"][0]["widths"][1] = -1.0;
+            }).find("controller.memberships.inputs[0].widths[1]: must be > 0"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["memberships"]["inputs"][0]["widths"][1] = -1.0; })
-                .find("controller.memberships.inputs[0].widths[1]: must be > 0"),
-            std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["controller"]["kappa"] = {1.0}; })
-                .find("controller.kappa: expected 2 numbers, got 1"),
+  EXPECT_NE(edited([](auto& j) {
+              j["controller"]["kappa"] = {1.0};
+            }).find("controller.kappa: expected 2 numbers, got 1"),
             std::string::npos);
   EXPECT_NE(edited([](auto& j) { j["scheme"] = "nope"; }).find("scheme: unknown scheme 'nope'"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["sample_time"] = "fast"; })
-                .find("sample_time: expected a number, got a string"),
+  EXPECT_NE(edited([](auto& j) {
+              j["sample_time"] = "fast";
+            }).find("sample_time: expected a number, got a string"),
             std::string::npos);
   EXPECT_NE(error_of("{\"format\": ").find("f.afc.json: not valid JSON"), std::string::npos);
 }

@@ -22,7 +22,8 @@ TEST(GeneralizedProjection, InactiveInsideTheBallOrWhenPointingInward) {
 }
 
 TEST(GeneralizedProjection, ZetaOneIsExactGradientProjectionOnTheSphere) {
-  // Eq. (21): on ||theta|| = m with an outward update, theta' = (I - n n^T) g, so theta^T theta' = 0.
+  // Eq. (21): on ||theta|| = m with an outward update, theta' = (I - n n^T) g, so theta^T theta' =
+  // 0.
   Eigen::Vector3d theta(0.6, 0.0, 0.8);  // ||theta|| = 1 = m
   Eigen::Vector3d g(1.0, 2.0, 3.0);
   const Eigen::Vector3d unit = theta.normalized();
@@ -39,11 +40,14 @@ TEST(GeneralizedProjection, RadialGrowthVanishesAtTheOuterRadius) {
   std::normal_distribution<double> normal;
   for (double zeta : {1.0, 1.3, 2.0}) {
     for (double radius_fraction : {1.0, 1.2, 1.5, 2.0}) {
-      if (radius_fraction > zeta) continue;
+      if (radius_fraction > zeta)
+        continue;
       Eigen::VectorXd theta(5), g(5);
-      for (int i = 0; i < 5; ++i) theta[i] = normal(rng), g[i] = normal(rng);
+      for (int i = 0; i < 5; ++i)
+        theta[i] = normal(rng), g[i] = normal(rng);
       theta *= 2.0 * radius_fraction / theta.norm();  // m = 2
-      if (theta.dot(g) < 0) g = -g;
+      if (theta.dot(g) < 0)
+        g = -g;
       const double outward = theta.dot(g);
       const double c = radius_fraction - (zeta - 1.0);
       const double sigma = apply_generalized_projection(theta, g, ProjectionBand{2.0, zeta}, 4.0);
@@ -62,7 +66,8 @@ TEST(GeneralizedProjection, ClipKeepsNormAtMostTheOuterRadiusExactly) {
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 1000; ++trial) {
     Eigen::VectorXd theta(125);
-    for (int i = 0; i < theta.size(); ++i) theta[i] = normal(rng);
+    for (int i = 0; i < theta.size(); ++i)
+      theta[i] = normal(rng);
     theta *= 30.0 * (1.0 + 1e-3 * std::abs(normal(rng))) / theta.norm();
     clip_to_ball(theta, 30.0);
     ASSERT_LE(theta.norm(), 30.0);

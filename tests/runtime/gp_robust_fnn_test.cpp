@@ -30,7 +30,9 @@ extern "C" void* realloc(void* p, std::size_t size) {
   ++g_allocations;
   return __libc_realloc(p, size);
 }
-extern "C" void free(void* p) { __libc_free(p); }
+extern "C" void free(void* p) {
+  __libc_free(p);
+}
 
 namespace afc::runtime {
 
@@ -67,7 +69,8 @@ GpRobustFnnParams grid_params() {
   std::uniform_real_distribution<double> theta(-2, 2), gain(0.8, 1.0);
   p.initial_consequents.resize(125, 4);
   for (int i = 0; i < 125; ++i) {
-    for (int k = 0; k < 3; ++k) p.initial_consequents(i, k) = theta(rng);
+    for (int k = 0; k < 3; ++k)
+      p.initial_consequents(i, k) = theta(rng);
     p.initial_consequents(i, 3) = gain(rng);
   }
   return p;
@@ -146,8 +149,8 @@ TEST(GpRobustFnn, ProjectionKeepsEveryBlockInsideZetaTimesRadiusUnderAnyInputs) 
 }
 
 TEST(GpRobustFnn, StepDoesNotAllocate) {
-  for (NominalPoint policy : {NominalPoint::kAffine, NominalPoint::kPreviousSample,
-                              NominalPoint::kPreviousInput}) {
+  for (NominalPoint policy :
+       {NominalPoint::kAffine, NominalPoint::kPreviousSample, NominalPoint::kPreviousInput}) {
     GpRobustFnnParams p = grid_params();
     p.nominal_point = policy;
     p.b_hat_projection = true;

@@ -23,14 +23,17 @@ std::vector<double> brute_force(const std::vector<InputPartition>& parts, const 
     for (double base : w) {
       for (std::size_t k = 0; k < parts[j].centres.size(); ++k) {
         const double d = (z[j] - parts[j].centres[k]) / parts[j].widths[k];
-        next.push_back(base * std::exp(form == GaussianForm::kUnitExponent ? -d * d : -0.5 * d * d));
+        next.push_back(base *
+                       std::exp(form == GaussianForm::kUnitExponent ? -d * d : -0.5 * d * d));
       }
     }
     w = next;
   }
   double sum = 0.0;
-  for (double v : w) sum += v;
-  for (double& v : w) v /= sum;
+  for (double v : w)
+    sum += v;
+  for (double& v : w)
+    v /= sum;
   return w;
 }
 

@@ -19,9 +19,11 @@ double objective(unsigned n, const double* unit, double* gradient, void* data) {
   (void)gradient;  // derivative-free algorithms only
   auto& ctx = *static_cast<Context*>(data);
   std::vector<double> values(n);
-  for (unsigned i = 0; i < n; ++i) values[i] = (*ctx.parameters)[i].from_unit(unit[i]);
+  for (unsigned i = 0; i < n; ++i)
+    values[i] = (*ctx.parameters)[i].from_unit(unit[i]);
   double c = (*ctx.cost)(values);
-  if (!std::isfinite(c)) c = ctx.non_finite_cost;
+  if (!std::isfinite(c))
+    c = ctx.non_finite_cost;
   SearchResult& r = *ctx.result;
   ++r.evaluations;
   if (r.evaluations == 1 || c < r.best_cost) {
@@ -34,13 +36,20 @@ double objective(unsigned n, const double* unit, double* gradient, void* data) {
 
 const char* describe(nlopt::result code) {
   switch (code) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stop value reached";
-    case nlopt::FTOL_REACHED: return "cost tolerance reached";
-    case nlopt::XTOL_REACHED: return "parameter tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget used";
-    case nlopt::MAXTIME_REACHED: return "time budget used";
-    default: return "stopped";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "cost tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "parameter tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget used";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget used";
+    default:
+      return "stopped";
   }
 }
 
@@ -48,7 +57,8 @@ const char* describe(nlopt::result code) {
 
 bool is_derivative_free_algorithm(const std::string& name) {
   const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
-  if (static_cast<int>(a) < 0) return false;
+  if (static_cast<int>(a) < 0)
+    return false;
   // NLopt names gradient-free algorithms GN_* and LN_*; G*/L* D* need gradients.
   return name.size() > 3 && name[1] == 'N' && name[2] == '_';
 }
@@ -56,16 +66,20 @@ bool is_derivative_free_algorithm(const std::string& name) {
 SearchResult minimize_bounded(const std::vector<TunableParameter>& parameters,
                               const std::vector<double>& initial, const CostFunction& cost,
                               const SearchOptions& options, double non_finite_cost) {
-  if (parameters.empty()) throw std::invalid_argument("parameters: nothing to tune");
-  if (initial.size() != parameters.size()) throw std::invalid_argument("initial: wrong size");
+  if (parameters.empty())
+    throw std::invalid_argument("parameters: nothing to tune");
+  if (initial.size() != parameters.size())
+    throw std::invalid_argument("initial: wrong size");
   if (!is_derivative_free_algorithm(options.algorithm)) {
     throw std::invalid_argument("algorithm: '" + options.algorithm +
                                 "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA)");
   }
-  if (options.max_evaluations < 1) throw std::invalid_argument("max_evaluations: must be >= 1");
+  if (options.max_evaluations < 1)
+    throw std::invalid_argument("max_evaluations: must be >= 1");
   for (const auto& p : parameters) {
     const std::string why = p.validate();
-    if (!why.empty()) throw std::invalid_argument("parameters." + p.name + ": " + why);
+    if (!why.empty())
+      throw std::invalid_argument("parameters." + p.name + ": " + why);
   }
   const unsigned n = static_cast<unsigned>(parameters.size());
   const nlopt_algorithm algorithm = nlopt_algorithm_from_string(options.algorithm.c_str());
@@ -81,7 +95,8 @@ SearchResult minimize_bounded(const std::vector<TunableParameter>& parameters,
   Context ctx{&parameters, &cost, non_finite_cost, &result};
   opt.set_min_objective(objective, &ctx);
   std::vector<double> unit(n);
-  for (unsigned i = 0; i < n; ++i) unit[i] = parameters[i].to_unit(initial[i]);
+  for (unsigned i = 0; i < n; ++i)
+    unit[i] = parameters[i].to_unit(initial[i]);
   double best = 0.0;
   try {
     result.stop_reason = describe(opt.optimize(unit, best));
@@ -90,7 +105,8 @@ SearchResult minimize_bounded(const std::vector<TunableParameter>& parameters,
   } catch (const nlopt::forced_stop&) {
     result.stop_reason = "forced stop";
   }
-  if (result.evaluations == 0) throw std::runtime_error("the optimiser evaluated nothing");
+  if (result.evaluations == 0)
+    throw std::runtime_error("the optimiser evaluated nothing");
   return result;
 }
 

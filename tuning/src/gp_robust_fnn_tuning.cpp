@@ -9,26 +9,34 @@
 namespace afc::tuning {
 
 const std::vector<std::string>& tunable_names() {
-  static const std::vector<std::string> names = {"pole_rate", "switching_gain", "learning_rate",
-                                                 "boundary_layer", "zeta", "b_hat_floor",
-                                                 "lyapunov_q11"};
+  static const std::vector<std::string> names = {
+      "pole_rate", "switching_gain", "learning_rate", "boundary_layer",
+      "zeta",      "b_hat_floor",    "lyapunov_q11"};
   return names;
 }
 
 namespace {
 double* tunable_slot(design::GpRobustFnnSpec& spec, const std::string& name) {
-  if (name == "pole_rate") return &spec.pole_rate;
-  if (name == "switching_gain") return &spec.base.switching_gain;
-  if (name == "learning_rate") return &spec.base.learning_rate;
-  if (name == "boundary_layer") return &spec.base.boundary_layer;
-  if (name == "zeta") return &spec.base.zeta;
-  if (name == "b_hat_floor") return &spec.base.b_hat_floor;
+  if (name == "pole_rate")
+    return &spec.pole_rate;
+  if (name == "switching_gain")
+    return &spec.base.switching_gain;
+  if (name == "learning_rate")
+    return &spec.base.learning_rate;
+  if (name == "boundary_layer")
+    return &spec.base.boundary_layer;
+  if (name == "zeta")
+    return &spec.base.zeta;
+  if (name == "b_hat_floor")
+    return &spec.base.b_hat_floor;
   if (name == "lyapunov_q11") {
-    if (spec.q.size() == 0) throw std::invalid_argument("lyapunov_q11: Q is not set");
+    if (spec.q.size() == 0)
+      throw std::invalid_argument("lyapunov_q11: Q is not set");
     return &spec.q(0, 0);
   }
   std::string known;
-  for (const auto& n : tunable_names()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : tunable_names())
+    known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown tunable '" + name + "' (known: " + known + ")");
 }
 }  // namespace
@@ -77,11 +85,13 @@ Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& val
 }
 
 TuningOutcome tune(const TuningProblem& problem) {
-  if (!problem.plant) throw std::invalid_argument("plant: missing");
+  if (!problem.plant)
+    throw std::invalid_argument("plant: missing");
   design::Scenario scenario = problem.scenario;
   scenario.sample_time = problem.spec.base.sample_time;
   const std::string why = scenario.validate(problem.plant->state_dimension());
-  if (!why.empty()) throw std::invalid_argument("scenario." + why);
+  if (!why.empty())
+    throw std::invalid_argument("scenario." + why);
   if (problem.spec.base.order != problem.plant->state_dimension()) {
     throw std::invalid_argument("controller.order: must equal the plant's state dimension");
   }
@@ -107,10 +117,9 @@ TuningOutcome tune(const TuningProblem& problem) {
       problem.search, 2.0 * problem.weights.divergence_penalty);
   // The starting point competes too: a search that finds nothing better returns it.
   outcome.best_values = outcome.search.best_cost < outcome.initial.cost ? outcome.search.best_values
-                                                                         : outcome.initial_values;
+                                                                        : outcome.initial_values;
   outcome.best = evaluate(problem, outcome.best_values, /*record_trace=*/true);
-  outcome.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }
 

@@ -16,11 +16,13 @@ namespace afc::io {
 void write_file_atomically(const std::string& path, const std::string& contents) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(path, "", std::string("cannot create: ") + std::strerror(errno));
+  if (fd < 0)
+    throw InputError(path, "", std::string("cannot create: ") + std::strerror(errno));
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EINTR)
+      continue;
     if (n <= 0) {
       const int error = errno;
       ::close(fd);
@@ -43,10 +45,12 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open for reading");
+  if (!in)
+    throw InputError(path, "", "cannot open for reading");
   std::ostringstream s;
   s << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read failed");
+  if (in.bad())
+    throw InputError(path, "", "read failed");
   return s.str();
 }
 

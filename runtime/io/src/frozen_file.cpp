@@ -27,17 +27,22 @@ const char* law_name(AdaptationLaw law) {
 
 const char* nominal_name(NominalPoint p) {
   switch (p) {
-    case NominalPoint::kAffine: return "affine";
-    case NominalPoint::kPreviousSample: return "previous_sample";
-    case NominalPoint::kPreviousInput: return "previous_input";
-    case NominalPoint::kFixed: return "fixed";
+    case NominalPoint::kAffine:
+      return "affine";
+    case NominalPoint::kPreviousSample:
+      return "previous_sample";
+    case NominalPoint::kPreviousInput:
+      return "previous_input";
+    case NominalPoint::kFixed:
+      return "fixed";
   }
   return "affine";
 }
 
 nlohmann::json controller_json(const GpRobustFnnParams& c) {
   nlohmann::json inputs = nlohmann::json::array();
-  for (const auto& p : c.partitions) inputs.push_back({{"centres", p.centres}, {"widths", p.widths}});
+  for (const auto& p : c.partitions)
+    inputs.push_back({{"centres", p.centres}, {"widths", p.widths}});
   nlohmann::json nominal = {{"policy", nominal_name(c.nominal_point)}};
   if (c.nominal_point == NominalPoint::kFixed) {
     nominal["x0"] = to_json_array(c.fixed_x0);
@@ -45,7 +50,8 @@ nlohmann::json controller_json(const GpRobustFnnParams& c) {
   }
   nlohmann::json j = {
       {"memberships",
-       {{"form", c.membership_form == GaussianForm::kUnitExponent ? "unit_exponent" : "half_exponent"},
+       {{"form",
+         c.membership_form == GaussianForm::kUnitExponent ? "unit_exponent" : "half_exponent"},
         {"inputs", inputs}}},
       {"kappa", to_json_array(c.kappa)},
       {"P", to_json_rows(c.lyapunov_p)},
@@ -61,7 +67,8 @@ nlohmann::json controller_json(const GpRobustFnnParams& c) {
       {"b_hat", {{"floor", c.b_hat_floor}, {"projection", c.b_hat_projection}}},
       {"nominal_point", nominal},
   };
-  if (std::isfinite(c.output_limit)) j["output_limit"] = c.output_limit;
+  if (std::isfinite(c.output_limit))
+    j["output_limit"] = c.output_limit;
   return j;
 }
 
@@ -90,13 +97,15 @@ GpRobustFnnParams read_controller(const JsonField& root, int order, double sampl
     runtime::InputPartition part;
     part.centres = in.at("centres").numbers();
     part.widths = in.at("widths").numbers();
-    if (part.centres.empty()) in.at("centres").fail("needs at least one fuzzy set");
+    if (part.centres.empty())
+      in.at("centres").fail("needs at least one fuzzy set");
     if (part.widths.size() != part.centres.size()) {
       in.at("widths").fail("expected " + std::to_string(part.centres.size()) +
                            " widths, one per centre");
     }
     for (std::size_t k = 0; k < part.widths.size(); ++k) {
-      if (!(part.widths[k] > 0.0)) in.at("widths").element(k).fail("must be > 0");
+      if (!(part.widths[k] > 0.0))
+        in.at("widths").element(k).fail("must be > 0");
     }
     p.partitions.push_back(std::move(part));
   }
@@ -114,10 +123,12 @@ GpRobustFnnParams read_controller(const JsonField& root, int order, double sampl
               : AdaptationLaw::kGeneralizedProjection;
   p.learning_rate = a.at("learning_rate").positive();
   p.zeta = a.at("zeta").number();
-  if (!(p.zeta >= 1.0 && p.zeta <= 2.0)) a.at("zeta").fail("must lie in [1, 2]");
+  if (!(p.zeta >= 1.0 && p.zeta <= 2.0))
+    a.at("zeta").fail("must lie in [1, 2]");
   p.radii = a.at("radii").vector(n + 2);
   for (Eigen::Index k = 0; k < n + 2; ++k) {
-    if (!(p.radii[k] > 0.0)) a.at("radii").element(static_cast<std::size_t>(k)).fail("must be > 0");
+    if (!(p.radii[k] > 0.0))
+      a.at("radii").element(static_cast<std::size_t>(k)).fail("must be > 0");
   }
   p.clip_to_outer_radius = a.at("clip_to_outer_radius").boolean();
 
@@ -141,7 +152,8 @@ GpRobustFnnParams read_controller(const JsonField& root, int order, double sampl
     p.fixed_x0 = np.at("x0").vector(n);
     p.fixed_u0 = np.at("u0").number();
   }
-  if (auto limit = c.find("output_limit")) p.output_limit = limit->positive();
+  if (auto limit = c.find("output_limit"))
+    p.output_limit = limit->positive();
   return p;
 }
 
@@ -149,7 +161,8 @@ GpRobustFnnParams read_controller(const JsonField& root, int order, double sampl
 void verify_certificate(const JsonField& root, const GpRobustFnnParams& p) {
   const JsonField c = root.at("controller");
   const double asymmetry = (p.lyapunov_p - p.lyapunov_p.transpose()).norm();
-  if (asymmetry > 1e-12 * p.lyapunov_p.norm()) c.at("P").fail("is not symmetric");
+  if (asymmetry > 1e-12 * p.lyapunov_p.norm())
+    c.at("P").fail("is not symmetric");
   if (Eigen::LLT<Eigen::MatrixXd>(p.lyapunov_p).info() != Eigen::Success) {
     c.at("P").fail("is not positive definite");
   }
@@ -177,7 +190,8 @@ Certificate read_certificate(const JsonField& root) {
   out.p_min_eigenvalue = c.at("p_min_eigenvalue").positive();
   out.q_min_eigenvalue = c.at("q_min_eigenvalue").positive();
   out.lambda_max_real_part = c.at("lambda_max_real_part").number();
-  if (!(out.lambda_max_real_part < 0.0)) c.at("lambda_max_real_part").fail("Lambda is not Hurwitz");
+  if (!(out.lambda_max_real_part < 0.0))
+    c.at("lambda_max_real_part").fail("Lambda is not Hurwitz");
   return out;
 }
 
@@ -190,7 +204,9 @@ double lyapunov_relative_residual(const Eigen::VectorXd& kappa, const Eigen::Mat
   return r.norm() / (2.0 * lambda.norm() * p.norm() + q.norm());
 }
 
-std::string canonical_text(const nlohmann::json& value) { return value.dump(); }
+std::string canonical_text(const nlohmann::json& value) {
+  return value.dump();
+}
 
 nlohmann::json to_json(const FrozenFile& file) {
   const GpRobustFnnParams& c = file.controller;
@@ -218,7 +234,9 @@ nlohmann::json to_json(const FrozenFile& file) {
   return j;
 }
 
-std::string serialise(const FrozenFile& file) { return to_json(file).dump(2) + "\n"; }
+std::string serialise(const FrozenFile& file) {
+  return to_json(file).dump(2) + "\n";
+}
 
 FrozenFile parse(const std::string& text, const std::string& source) {
   nlohmann::json j;
@@ -228,7 +246,8 @@ FrozenFile parse(const std::string& text, const std::string& source) {
     throw InputError(source, "", std::string("not valid JSON: ") + e.what());
   }
   const JsonField root(j, source);
-  if (!j.is_object()) root.fail("expected a JSON object");
+  if (!j.is_object())
+    root.fail("expected a JSON object");
   root.require_only({"format", "version", "scheme", "sample_time", "dimensions", "controller",
                      "certificate", "provenance", "scenario", "checksum"});
   if (root.at("format").string() != kFrozenFormat) {
@@ -236,8 +255,10 @@ FrozenFile parse(const std::string& text, const std::string& source) {
   }
   const long version = root.at("version").integer();
   if (version != kFrozenVersion) {
-    root.at("version").fail("version " + std::to_string(version) + " is not supported (this afc "
-                            "reads version " + std::to_string(kFrozenVersion) + ")");
+    root.at("version").fail("version " + std::to_string(version) +
+                            " is not supported (this afc "
+                            "reads version " +
+                            std::to_string(kFrozenVersion) + ")");
   }
   // The checksum is checked before any value is interpreted: a corrupted file is reported as
   // such, not as whatever field the corruption happened to hit.
@@ -246,8 +267,9 @@ FrozenFile parse(const std::string& text, const std::string& source) {
   rest.erase("checksum");
   const std::string actual = "sha256:" + sha256_hex(canonical_text(rest));
   if (stated != actual) {
-    root.at("checksum").fail("mismatch: the file states " + stated + " but its contents hash to " +
-                             actual + " (the file was edited or corrupted)");
+    root.at("checksum")
+        .fail("mismatch: the file states " + stated + " but its contents hash to " + actual +
+              " (the file was edited or corrupted)");
   }
 
   FrozenFile out;
@@ -259,7 +281,8 @@ FrozenFile parse(const std::string& text, const std::string& source) {
   const JsonField dims = root.at("dimensions");
   dims.require_only({"order", "inputs", "rules", "consequent_outputs"});
   const long order = dims.at("order").integer();
-  if (order < 1 || order > 64) dims.at("order").fail("must lie in [1, 64]");
+  if (order < 1 || order > 64)
+    dims.at("order").fail("must lie in [1, 64]");
   out.controller = read_controller(root, static_cast<int>(order), sample_time);
   const GpRobustFnnParams& c = out.controller;
   if (dims.at("inputs").integer() != static_cast<long>(c.partitions.size())) {
@@ -279,15 +302,19 @@ FrozenFile parse(const std::string& text, const std::string& source) {
     throw InputError(source, "controller", e.what());
   }
   const JsonField provenance = root.at("provenance");
-  if (!provenance.json().is_object()) provenance.fail("expected a mapping");
+  if (!provenance.json().is_object())
+    provenance.fail("expected a mapping");
   out.provenance = provenance.json();
   const JsonField scenario = root.at("scenario");
-  if (!scenario.json().is_object()) scenario.fail("expected a mapping");
+  if (!scenario.json().is_object())
+    scenario.fail("expected a mapping");
   out.scenario = scenario.json();
   return out;
 }
 
-FrozenFile load_frozen_file(const std::string& path) { return parse(read_file(path), path); }
+FrozenFile load_frozen_file(const std::string& path) {
+  return parse(read_file(path), path);
+}
 
 void save_frozen_file(const std::string& path, const FrozenFile& file) {
   const std::string text = serialise(file);

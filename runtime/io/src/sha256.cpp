@@ -18,7 +18,9 @@ constexpr std::array<std::uint32_t, 64> kRoundConstants = {
     0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
-std::uint32_t rotate_right(std::uint32_t v, int bits) { return (v >> bits) | (v << (32 - bits)); }
+std::uint32_t rotate_right(std::uint32_t v, int bits) {
+  return (v >> bits) | (v << (32 - bits));
+}
 
 void compress(std::array<std::uint32_t, 8>& state, const unsigned char* block) {
   std::array<std::uint32_t, 64> w{};
@@ -27,16 +29,20 @@ void compress(std::array<std::uint32_t, 8>& state, const unsigned char* block) {
            (std::uint32_t(block[4 * i + 2]) << 8) | std::uint32_t(block[4 * i + 3]);
   }
   for (int i = 16; i < 64; ++i) {
-    const std::uint32_t s0 = rotate_right(w[i - 15], 7) ^ rotate_right(w[i - 15], 18) ^ (w[i - 15] >> 3);
-    const std::uint32_t s1 = rotate_right(w[i - 2], 17) ^ rotate_right(w[i - 2], 19) ^ (w[i - 2] >> 10);
+    const std::uint32_t s0 =
+        rotate_right(w[i - 15], 7) ^ rotate_right(w[i - 15], 18) ^ (w[i - 15] >> 3);
+    const std::uint32_t s1 =
+        rotate_right(w[i - 2], 17) ^ rotate_right(w[i - 2], 19) ^ (w[i - 2] >> 10);
     w[i] = w[i - 16] + s0 + w[i - 7] + s1;
   }
   std::array<std::uint32_t, 8> v = state;
   for (int i = 0; i < 64; ++i) {
-    const std::uint32_t s1 = rotate_right(v[4], 6) ^ rotate_right(v[4], 11) ^ rotate_right(v[4], 25);
+    const std::uint32_t s1 =
+        rotate_right(v[4], 6) ^ rotate_right(v[4], 11) ^ rotate_right(v[4], 25);
     const std::uint32_t choose = (v[4] & v[5]) ^ (~v[4] & v[6]);
     const std::uint32_t t1 = v[7] + s1 + choose + kRoundConstants[i] + w[i];
-    const std::uint32_t s0 = rotate_right(v[0], 2) ^ rotate_right(v[0], 13) ^ rotate_right(v[0], 22);
+    const std::uint32_t s0 =
+        rotate_right(v[0], 2) ^ rotate_right(v[0], 13) ^ rotate_right(v[0], 22);
     const std::uint32_t majority = (v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]);
     const std::uint32_t t2 = s0 + majority;
     v[7] = v[6];
@@ -48,7 +54,8 @@ void compress(std::array<std::uint32_t, 8>& state, const unsigned char* block) {
     v[1] = v[0];
     v[0] = t1 + t2;
   }
-  for (int i = 0; i < 8; ++i) state[i] += v[i];
+  for (int i = 0; i < 8; ++i)
+    state[i] += v[i];
 }
 
 }  // namespace
@@ -58,12 +65,14 @@ std::string sha256_hex(std::string_view bytes) {
                                         0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
   const std::size_t full_blocks = bytes.size() / 64;
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  for (std::size_t b = 0; b < full_blocks; ++b) compress(state, data + 64 * b);
+  for (std::size_t b = 0; b < full_blocks; ++b)
+    compress(state, data + 64 * b);
 
   // Padding: 0x80, zeros, then the message length in bits as a big-endian 64-bit integer.
   std::array<unsigned char, 128> tail{};
   const std::size_t rest = bytes.size() - 64 * full_blocks;
-  for (std::size_t i = 0; i < rest; ++i) tail[i] = data[64 * full_blocks + i];
+  for (std::size_t i = 0; i < rest; ++i)
+    tail[i] = data[64 * full_blocks + i];
   tail[rest] = 0x80;
   const std::size_t tail_size = rest + 9 <= 64 ? 64 : 128;
   const std::uint64_t bit_length = static_cast<std::uint64_t>(bytes.size()) * 8u;
@@ -71,13 +80,15 @@ std::string sha256_hex(std::string_view bytes) {
     tail[tail_size - 1 - i] = static_cast<unsigned char>(bit_length >> (8 * i));
   }
   compress(state, tail.data());
-  if (tail_size == 128) compress(state, tail.data() + 64);
+  if (tail_size == 128)
+    compress(state, tail.data() + 64);
 
   static const char* kHex = "0123456789abcdef";
   std::string out;
   out.reserve(64);
   for (std::uint32_t word : state) {
-    for (int shift = 28; shift >= 0; shift -= 4) out.push_back(kHex[(word >> shift) & 0xf]);
+    for (int shift = 28; shift >= 0; shift -= 4)
+      out.push_back(kHex[(word >> shift) & 0xf]);
   }
   return out;
 }

@@ -25,8 +25,8 @@ struct MembershipGrid {
 /// initial consequents) are overwritten; everything else is taken as given.
 struct GpRobustFnnSpec {
   runtime::GpRobustFnnParams base;
-  double pole_rate = 1.0;      ///< Lambda has an n-fold pole at -pole_rate (Step 1)
-  Eigen::MatrixXd q;           ///< Q > 0 of the Lyapunov equation (Step 2)
+  double pole_rate = 1.0;             ///< Lambda has an n-fold pole at -pole_rate (Step 1)
+  Eigen::MatrixXd q;                  ///< Q > 0 of the Lyapunov equation (Step 2)
   std::vector<MembershipGrid> grids;  ///< n + 1 inputs (Step 3)
   /// theta_k(0) entries uniform in [low, high] for k = 0..n, theta_{n+1}(0) in gain range (Step 4;
   /// seed 000 Example 2 uses [-2, 2] and [0.8, 1]).

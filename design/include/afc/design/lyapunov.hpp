@@ -1,9 +1,8 @@
 // Continuous Lyapunov equation A^T X + X A + Q = 0 (DESIGN.md convention; seed 000 eq. (40)).
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace afc::design {
 

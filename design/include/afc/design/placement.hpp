@@ -1,10 +1,9 @@
 // Gains of companion-form error dynamics from desired poles.
 #pragma once
 
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace afc::design {
 
@@ -13,7 +12,8 @@ namespace afc::design {
 /// pairs; throws std::invalid_argument otherwise or when a pole is not finite.
 Eigen::VectorXd companion_gains_from_poles(const std::vector<std::complex<double>>& poles);
 
-/// The common special case: an n-fold real pole at -rate (rate > 0), kappa_k = C(n, k-1) rate^(n-k+1).
+/// The common special case: an n-fold real pole at -rate (rate > 0), kappa_k = C(n, k-1)
+/// rate^(n-k+1).
 Eigen::VectorXd companion_gains_repeated_pole(int order, double rate);
 
 }  // namespace afc::design

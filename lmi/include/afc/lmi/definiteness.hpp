@@ -2,9 +2,8 @@
 // whatever produced it (an SDP solver, a Lyapunov solve, a file).
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace afc::lmi {
 

@@ -1,9 +1,8 @@
 // Seed 000 Example 1: parameter drift of a gradient law, and its cure by generalized projection.
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "afc/runtime/adaptation/generalized_projection.hpp"
 

@@ -22,7 +22,8 @@ class CompanionPlant : public Plant {
 
   void derivative(double /*t*/, const double* x, double u, double d, double* dx) const override {
     const int n = state_dimension();
-    for (int i = 0; i + 1 < n; ++i) dx[i] = x[i + 1];
+    for (int i = 0; i + 1 < n; ++i)
+      dx[i] = x[i + 1];
     dx[n - 1] = drift(x) + input_gain(x) * u + d;
   }
 };

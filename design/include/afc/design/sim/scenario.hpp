@@ -1,23 +1,22 @@
 // One closed-loop simulation scenario and what it measures.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "afc/design/sim/signal.hpp"
 
 namespace afc::design {
 
 struct Scenario {
-  double duration = 20.0;      ///< [s]
-  double plant_step = 1e-4;    ///< RK4 step h [s]
-  double sample_time = 1e-4;   ///< controller period T_s, an integer multiple of h [s]
+  double duration = 20.0;     ///< [s]
+  double plant_step = 1e-4;   ///< RK4 step h [s]
+  double sample_time = 1e-4;  ///< controller period T_s, an integer multiple of h [s]
   Eigen::VectorXd initial_state;
-  Signal reference;            ///< r(t); x_1 tracks it, derivatives up to order n are used
-  Signal disturbance;          ///< d(t), added to x_n'
-  double transient = 5.0;      ///< max |e| is measured from this time on [s]
+  Signal reference;               ///< r(t); x_1 tracks it, derivatives up to order n are used
+  Signal disturbance;             ///< d(t), added to x_n'
+  double transient = 5.0;         ///< max |e| is measured from this time on [s]
   double divergence_bound = 1e3;  ///< a run stops as diverged when any |x_i| exceeds it
 
   /// Empty when valid, else "FIELD: reason".
@@ -41,7 +40,7 @@ struct Metrics {
   long fault_samples = 0;       ///< samples with a non-finite input or output (held output)
   long gain_floor_samples = 0;  ///< samples where the controller's gain floor was active
   long saturated_samples = 0;   ///< samples where the output limit clipped u
-  std::vector<double> max_parameter_norms; ///< max over time of each parameter block's norm
+  std::vector<double> max_parameter_norms;  ///< max over time of each parameter block's norm
 };
 
 /// Sampled signals of a run, one row per recorded controller sample.

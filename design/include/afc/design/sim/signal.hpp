@@ -31,10 +31,18 @@ struct Signal {
         const double scale = amplitude * std::pow(angular_frequency, order);
         double v = 0.0;
         switch (order % 4) {
-          case 0: v = std::sin(arg); break;
-          case 1: v = std::cos(arg); break;
-          case 2: v = -std::sin(arg); break;
-          default: v = -std::cos(arg); break;
+          case 0:
+            v = std::sin(arg);
+            break;
+          case 1:
+            v = std::cos(arg);
+            break;
+          case 2:
+            v = -std::sin(arg);
+            break;
+          default:
+            v = -std::cos(arg);
+            break;
         }
         return (order == 0 ? offset : 0.0) + scale * v;
       }

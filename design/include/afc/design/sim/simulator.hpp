@@ -1,17 +1,16 @@
 // Closed-loop simulation: fixed-step RK4 plant, sampled controller with zero-order hold.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "afc/design/plants/plant.hpp"
 #include "afc/design/sim/rk4.hpp"
-#include "afc/runtime/faults.hpp"
 #include "afc/design/sim/scenario.hpp"
+#include "afc/runtime/faults.hpp"
 
 namespace afc::design {
 
@@ -46,9 +45,11 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
   if (options.record_trace) {
     auto& cols = result.trace.columns;
     cols.push_back("t");
-    for (int i = 0; i < n; ++i) cols.push_back("x" + std::to_string(i + 1));
+    for (int i = 0; i < n; ++i)
+      cols.push_back("x" + std::to_string(i + 1));
     cols.insert(cols.end(), {"r", "e", "u"});
-    for (Eigen::Index k = 0; k < blocks; ++k) cols.push_back("theta" + std::to_string(k) + "_norm");
+    for (Eigen::Index k = 0; k < blocks; ++k)
+      cols.push_back("theta" + std::to_string(k) + "_norm");
     cols.push_back("faults");
   }
 
@@ -61,12 +62,16 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
 
   for (long k = 0; k < samples; ++k) {
     const double t_sample = static_cast<double>(k * substeps) * h;
-    for (int i = 0; i <= n; ++i) reference[i] = scenario.reference.derivative(t_sample, i);
+    for (int i = 0; i <= n; ++i)
+      reference[i] = scenario.reference.derivative(t_sample, i);
     const double u = controller.step(x.data(), reference.data());
     const std::uint32_t faults = controller.faults();
-    if (faults & (runtime::kFaultNonFiniteInput | runtime::kFaultNonFiniteOutput)) ++m.fault_samples;
-    if (faults & runtime::kFaultGainFloorActive) ++m.gain_floor_samples;
-    if (faults & runtime::kFaultOutputSaturated) ++m.saturated_samples;
+    if (faults & (runtime::kFaultNonFiniteInput | runtime::kFaultNonFiniteOutput))
+      ++m.fault_samples;
+    if (faults & runtime::kFaultGainFloorActive)
+      ++m.gain_floor_samples;
+    if (faults & runtime::kFaultOutputSaturated)
+      ++m.saturated_samples;
     m.max_abs_u = std::max(m.max_abs_u, std::abs(u));
     for (Eigen::Index b = 0; b < blocks; ++b) {
       auto& slot = m.max_parameter_norms[static_cast<std::size_t>(b)];
@@ -75,9 +80,11 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
     if (options.record_trace && k % options.trace_every == 0) {
       std::vector<double> row;
       row.push_back(t_sample);
-      for (int i = 0; i < n; ++i) row.push_back(x[i]);
+      for (int i = 0; i < n; ++i)
+        row.push_back(x[i]);
       row.insert(row.end(), {reference[0], reference[0] - x[0], u});
-      for (Eigen::Index b = 0; b < blocks; ++b) row.push_back(controller.consequent_norm(b));
+      for (Eigen::Index b = 0; b < blocks; ++b)
+        row.push_back(controller.consequent_norm(b));
       row.push_back(static_cast<double>(controller.faults()));
       result.trace.rows.push_back(std::move(row));
     }
@@ -88,9 +95,11 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
       m.ise += e * e * h;
       m.iae += std::abs(e) * h;
       m.control_energy += u * u * h;
-      if (t >= scenario.transient) m.max_error_after_transient = std::max(m.max_error_after_transient, std::abs(e));
+      if (t >= scenario.transient)
+        m.max_error_after_transient = std::max(m.max_error_after_transient, std::abs(e));
 
-      rk4_step([&](double tau, const Eigen::VectorXd& state, Eigen::VectorXd& out) { rhs(tau, state, u, out); },
+      rk4_step([&](double tau, const Eigen::VectorXd& state,
+                   Eigen::VectorXd& out) { rhs(tau, state, u, out); },
                t, h, x, workspace);
 
       if (!x.allFinite() || x.cwiseAbs().maxCoeff() > scenario.divergence_bound) {

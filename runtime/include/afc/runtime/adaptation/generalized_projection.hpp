@@ -39,9 +39,11 @@ Scalar apply_generalized_projection(const Eigen::MatrixBase<ThetaDerived>& theta
   using std::sqrt;
   const Scalar norm_squared = theta.squaredNorm();
   const Scalar radius(band.radius);
-  if (!(norm_squared >= radius * radius)) return Scalar(0);
+  if (!(norm_squared >= radius * radius))
+    return Scalar(0);
   const Scalar outward = theta.dot(g);
-  if (!(outward > Scalar(0))) return Scalar(0);
+  if (!(outward > Scalar(0)))
+    return Scalar(0);
   const Scalar band_factor = sqrt(norm_squared) / radius - Scalar(band.zeta - 1.0);
   const Scalar sigma_prime = outward / (gamma * norm_squared);
   g -= (band_factor * outward / norm_squared) * theta;
@@ -54,12 +56,14 @@ template <typename Scalar, typename ThetaDerived>
 bool clip_to_ball(Eigen::MatrixBase<ThetaDerived>& theta, const Scalar& outer) noexcept {
   using std::sqrt;
   const Scalar norm_squared = theta.squaredNorm();
-  if (!(norm_squared > outer * outer)) return false;
+  if (!(norm_squared > outer * outer))
+    return false;
   theta *= outer / sqrt(norm_squared);
   // Rounding can leave the norm a few ulps above `outer`; one more, slightly smaller, scaling
   // makes ||theta|| <= outer hold exactly as computed.
   const Scalar again = theta.squaredNorm();
-  if (again > outer * outer) theta *= (outer / sqrt(again)) * Scalar(1.0 - 1e-15);
+  if (again > outer * outer)
+    theta *= (outer / sqrt(again)) * Scalar(1.0 - 1e-15);
   return true;
 }
 

@@ -10,8 +10,10 @@ namespace afc::runtime {
 inline Eigen::MatrixXd companion_matrix(const Eigen::VectorXd& kappa) {
   const Eigen::Index n = kappa.size();
   Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index i = 0; i + 1 < n; ++i) lambda(i, i + 1) = 1.0;
-  if (n > 0) lambda.row(n - 1) = -kappa.transpose();
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+    lambda(i, i + 1) = 1.0;
+  if (n > 0)
+    lambda.row(n - 1) = -kappa.transpose();
   return lambda;
 }
 

@@ -6,8 +6,10 @@ namespace afc::runtime {
 /// sgn with sgn(0) = 0 (specs A.11 item 8).
 template <typename Scalar>
 Scalar sign(const Scalar& v) noexcept {
-  if (v > Scalar(0)) return Scalar(1);
-  if (v < Scalar(0)) return Scalar(-1);
+  if (v > Scalar(0))
+    return Scalar(1);
+  if (v < Scalar(0))
+    return Scalar(-1);
   return Scalar(0);
 }
 
@@ -17,10 +19,13 @@ template <typename Scalar>
 Scalar variable_structure_term(const Scalar& e_delta, double switching_gain,
                                double boundary_layer) noexcept {
   const Scalar gain(switching_gain);
-  if (!(boundary_layer > 0.0)) return gain * sign(e_delta);
+  if (!(boundary_layer > 0.0))
+    return gain * sign(e_delta);
   const Scalar ratio = e_delta / Scalar(boundary_layer);
-  if (ratio > Scalar(1)) return gain;
-  if (ratio < Scalar(-1)) return -gain;
+  if (ratio > Scalar(1))
+    return gain;
+  if (ratio < Scalar(-1))
+    return -gain;
   return gain * ratio;
 }
 

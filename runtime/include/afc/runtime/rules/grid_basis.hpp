@@ -1,12 +1,11 @@
 // Full-grid rule base with normalised fuzzy basis functions (seed 000 eq. (6)).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "afc/runtime/membership/gaussian.hpp"
 
@@ -85,9 +84,11 @@ class GridBasis {
       Scalar largest = gaussian_log_membership(z[j], centres_[begin], widths_[begin], form_);
       memberships_[begin] = largest;
       for (Eigen::Index k = 1; k < count; ++k) {
-        const Scalar q = gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
+        const Scalar q =
+            gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
         memberships_[begin + k] = q;
-        if (q > largest) largest = q;
+        if (q > largest)
+          largest = q;
       }
       for (Eigen::Index k = 0; k < count; ++k) {
         memberships_[begin + k] = exp(memberships_[begin + k] - largest);
@@ -102,14 +103,17 @@ class GridBasis {
       const Scalar* mu = memberships_.data() + set_offsets_[j];
       for (std::size_t a = length; a-- > 0;) {
         const Scalar base = w[a];
-        for (std::size_t k = count; k-- > 0;) w[a * count + k] = base * mu[k];
+        for (std::size_t k = count; k-- > 0;)
+          w[a * count + k] = base * mu[k];
       }
       length *= count;
     }
     Scalar sum(0);
-    for (std::size_t i = 0; i < rules_; ++i) sum += w[i];
+    for (std::size_t i = 0; i < rules_; ++i)
+      sum += w[i];
     const Scalar inverse = Scalar(1) / sum;
-    for (std::size_t i = 0; i < rules_; ++i) w[i] *= inverse;
+    for (std::size_t i = 0; i < rules_; ++i)
+      w[i] *= inverse;
   }
 
  private:

@@ -2,14 +2,13 @@
 // and a variable-structure term (Wang, Leu, Hsu 2001, Section III, Theorem 1).
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "afc/runtime/adaptation/generalized_projection.hpp"
 #include "afc/runtime/faults.hpp"
@@ -35,31 +34,32 @@ enum class NominalPoint {
 /// Everything the seed-000 controller needs; this is what the frozen file stores.
 /// n = order, h = rule count = prod of the partitions' set counts.
 struct GpRobustFnnParams {
-  int order = 2;                               ///< n, the plant order
-  double sample_time = 1e-4;                   ///< T_s of step() [s]
-  std::vector<InputPartition> partitions;      ///< n + 1 inputs: x_{0,1..n}, u_0
+  int order = 2;                           ///< n, the plant order
+  double sample_time = 1e-4;               ///< T_s of step() [s]
+  std::vector<InputPartition> partitions;  ///< n + 1 inputs: x_{0,1..n}, u_0
   GaussianForm membership_form = GaussianForm::kUnitExponent;
-  Eigen::VectorXd kappa;                       ///< n error-dynamics gains (companion last row -kappa)
-  Eigen::MatrixXd lyapunov_p;                  ///< n x n, Lambda^T P + P Lambda = -Q (eq. (40))
-  Eigen::MatrixXd lyapunov_q;                  ///< n x n, the Q that P was solved for
-  Eigen::MatrixXd initial_consequents;         ///< h x (n + 2): [theta_0, theta_1..theta_n, theta_{n+1}]
+  Eigen::VectorXd kappa;                ///< n error-dynamics gains (companion last row -kappa)
+  Eigen::MatrixXd lyapunov_p;           ///< n x n, Lambda^T P + P Lambda = -Q (eq. (40))
+  Eigen::MatrixXd lyapunov_q;           ///< n x n, the Q that P was solved for
+  Eigen::MatrixXd initial_consequents;  ///< h x (n + 2): [theta_0, theta_1..theta_n, theta_{n+1}]
   AdaptationLaw law = AdaptationLaw::kGeneralizedProjection;
-  double learning_rate = 10.0;                 ///< gamma
-  double zeta = 2.0;                           ///< in [1, 2]
-  Eigen::VectorXd radii;                       ///< n + 2 radii m_theta_k
-  bool clip_to_outer_radius = true;            ///< rescale to ||theta_k|| <= zeta m_k after a step
-  double switching_gain = 20.0;                ///< y_f
-  double boundary_layer = 0.0;                 ///< 0: y_f sgn(e_delta); > 0: y_f sat(e_delta / phi)
-  double b_hat_floor = 0.05;                   ///< b_min > 0 used in the division (Assumption 2)
-  bool b_hat_projection = false;               ///< also project theta_{n+1} onto w^T theta >= b_min
+  double learning_rate = 10.0;       ///< gamma
+  double zeta = 2.0;                 ///< in [1, 2]
+  Eigen::VectorXd radii;             ///< n + 2 radii m_theta_k
+  bool clip_to_outer_radius = true;  ///< rescale to ||theta_k|| <= zeta m_k after a step
+  double switching_gain = 20.0;      ///< y_f
+  double boundary_layer = 0.0;       ///< 0: y_f sgn(e_delta); > 0: y_f sat(e_delta / phi)
+  double b_hat_floor = 0.05;         ///< b_min > 0 used in the division (Assumption 2)
+  bool b_hat_projection = false;     ///< also project theta_{n+1} onto w^T theta >= b_min
   NominalPoint nominal_point = NominalPoint::kAffine;
-  Eigen::VectorXd fixed_x0;                    ///< n, used by NominalPoint::kFixed
-  double fixed_u0 = 0.0;                       ///< used by NominalPoint::kFixed
+  Eigen::VectorXd fixed_x0;  ///< n, used by NominalPoint::kFixed
+  double fixed_u0 = 0.0;     ///< used by NominalPoint::kFixed
   double output_limit = std::numeric_limits<double>::infinity();  ///< |u| <= limit (hard clip)
 
   std::size_t rule_count() const {
     std::size_t h = 1;
-    for (const auto& p : partitions) h *= p.centres.size();
+    for (const auto& p : partitions)
+      h *= p.centres.size();
     return h;
   }
 };
@@ -121,9 +121,11 @@ class GpRobustFnnController {
     const Eigen::Index n = params_.order;
     faults_ = kFaultNone;
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (!is_finite(x[i]) || !is_finite(reference[i])) return hold(kFaultNonFiniteInput);
+      if (!is_finite(x[i]) || !is_finite(reference[i]))
+        return hold(kFaultNonFiniteInput);
     }
-    if (!is_finite(reference[n])) return hold(kFaultNonFiniteInput);
+    if (!is_finite(reference[n]))
+      return hold(kFaultNonFiniteInput);
 
     // Nominal point (x_0, u_0) and the deviations from it.
     Scalar u_nominal(0);
@@ -151,17 +153,19 @@ class GpRobustFnnController {
     }
 
     // Fuzzy-neural linear approximator (eqs. (5)-(7)): p = Theta^T w.
-    for (Eigen::Index i = 0; i < n; ++i) premise_[i] = x_nominal_[i];
+    for (Eigen::Index i = 0; i < n; ++i)
+      premise_[i] = x_nominal_[i];
     premise_[n] = u_nominal;
     basis_.evaluate(premise_.data(), weights_.data());
     outputs_.noalias() = theta_.transpose() * weights_;
 
     // Control law (36) with the variable-structure term (37)-(38).
     const Scalar e_delta = p_last_row_.dot(error_);
-    const Scalar u_s = variable_structure_term(e_delta, params_.switching_gain,
-                                               params_.boundary_layer);
+    const Scalar u_s =
+        variable_structure_term(e_delta, params_.switching_gain, params_.boundary_layer);
     Scalar numerator = -outputs_[0] + u_s + reference[n] + kappa_.dot(error_);
-    for (Eigen::Index k = 0; k < n; ++k) numerator -= outputs_[k + 1] * x_delta_[k];
+    for (Eigen::Index k = 0; k < n; ++k)
+      numerator -= outputs_[k + 1] * x_delta_[k];
     Scalar b_hat = outputs_[n + 1];
     const Scalar floor(params_.b_hat_floor);
     if (!(b_hat >= floor)) {
@@ -169,7 +173,8 @@ class GpRobustFnnController {
       faults_ |= kFaultGainFloorActive;
     }
     Scalar u = numerator / b_hat + u_nominal;
-    if (!is_finite(u)) return hold(kFaultNonFiniteOutput);
+    if (!is_finite(u))
+      return hold(kFaultNonFiniteOutput);
     const Scalar limit(params_.output_limit);
     if (u > limit) {
       u = limit;
@@ -197,13 +202,17 @@ class GpRobustFnnController {
       if (params_.law == AdaptationLaw::kGeneralizedProjection && params_.clip_to_outer_radius) {
         clip_to_ball(update, Scalar(params_.zeta * params_.radii[k]));
       }
-      if (!is_finite(update.sum())) finite = false;
+      if (!is_finite(update.sum()))
+        finite = false;
     }
-    if (params_.b_hat_projection) project_gain_block(theta_next_.col(n + 1));
-    if (!finite) return hold(kFaultNonFiniteOutput);
+    if (params_.b_hat_projection)
+      project_gain_block(theta_next_.col(n + 1));
+    if (!finite)
+      return hold(kFaultNonFiniteOutput);
     theta_.swap(theta_next_);
 
-    for (Eigen::Index i = 0; i < n; ++i) x_previous_[i] = x[i];
+    for (Eigen::Index i = 0; i < n; ++i)
+      x_previous_[i] = x[i];
     u_previous_ = u;
     has_previous_ = true;
     e_delta_ = e_delta;
@@ -228,21 +237,27 @@ class GpRobustFnnController {
     auto fail = [](const std::string& field, const std::string& why) {
       throw std::invalid_argument(field + ": " + why);
     };
-    if (p.order < 1) fail("order", "must be >= 1");
+    if (p.order < 1)
+      fail("order", "must be >= 1");
     const Eigen::Index n = p.order;
-    if (!(p.sample_time > 0.0) || !std::isfinite(p.sample_time)) fail("sample_time", "must be > 0");
+    if (!(p.sample_time > 0.0) || !std::isfinite(p.sample_time))
+      fail("sample_time", "must be > 0");
     if (static_cast<Eigen::Index>(p.partitions.size()) != n + 1) {
       fail("memberships", "needs n + 1 = " + std::to_string(n + 1) + " inputs (x_0 and u_0)");
     }
-    if (p.kappa.size() != n) fail("kappa", "needs n = " + std::to_string(n) + " entries");
-    if (p.lyapunov_p.rows() != n || p.lyapunov_p.cols() != n) fail("P", "must be n x n");
-    if (p.lyapunov_q.rows() != n || p.lyapunov_q.cols() != n) fail("Q", "must be n x n");
+    if (p.kappa.size() != n)
+      fail("kappa", "needs n = " + std::to_string(n) + " entries");
+    if (p.lyapunov_p.rows() != n || p.lyapunov_p.cols() != n)
+      fail("P", "must be n x n");
+    if (p.lyapunov_q.rows() != n || p.lyapunov_q.cols() != n)
+      fail("Q", "must be n x n");
     if (p.initial_consequents.rows() != static_cast<Eigen::Index>(p.rule_count()) ||
         p.initial_consequents.cols() != n + 2) {
       fail("initial_consequents", "must be h x (n + 2) = " + std::to_string(p.rule_count()) +
                                       " x " + std::to_string(n + 2));
     }
-    if (p.radii.size() != n + 2) fail("radii", "needs n + 2 entries");
+    if (p.radii.size() != n + 2)
+      fail("radii", "needs n + 2 entries");
     if (!p.kappa.allFinite() || !p.lyapunov_p.allFinite() || !p.lyapunov_q.allFinite() ||
         !p.initial_consequents.allFinite() || !p.radii.allFinite()) {
       fail("controller", "all matrices must be finite");
@@ -250,13 +265,15 @@ class GpRobustFnnController {
     if (!(p.learning_rate > 0.0) || !std::isfinite(p.learning_rate)) {
       fail("learning_rate", "must be > 0");
     }
-    if (!(p.zeta >= 1.0 && p.zeta <= 2.0)) fail("zeta", "must lie in [1, 2]");
+    if (!(p.zeta >= 1.0 && p.zeta <= 2.0))
+      fail("zeta", "must lie in [1, 2]");
     for (Eigen::Index k = 0; k < n + 2; ++k) {
-      if (!(p.radii[k] > 0.0)) fail("radii", "must be > 0");
+      if (!(p.radii[k] > 0.0))
+        fail("radii", "must be > 0");
       if (p.law == AdaptationLaw::kGeneralizedProjection &&
           p.initial_consequents.col(k).norm() > p.zeta * p.radii[k] * (1.0 + 1e-12)) {
-        fail("initial_consequents", "block " + std::to_string(k) +
-                                        " starts outside the ball of radius zeta * m_theta");
+        fail("initial_consequents",
+             "block " + std::to_string(k) + " starts outside the ball of radius zeta * m_theta");
       }
     }
     if (!(p.switching_gain >= 0.0) || !std::isfinite(p.switching_gain)) {
@@ -268,9 +285,10 @@ class GpRobustFnnController {
     if (!(p.b_hat_floor > 0.0) || !std::isfinite(p.b_hat_floor)) {
       fail("b_hat_floor", "must be > 0 (b_hat is divided by)");
     }
-    if (!(p.output_limit > 0.0)) fail("output_limit", "must be > 0");
-    if (p.nominal_point == NominalPoint::kFixed && (p.fixed_x0.size() != n || !p.fixed_x0.allFinite() ||
-                                                    !std::isfinite(p.fixed_u0))) {
+    if (!(p.output_limit > 0.0))
+      fail("output_limit", "must be > 0");
+    if (p.nominal_point == NominalPoint::kFixed &&
+        (p.fixed_x0.size() != n || !p.fixed_x0.allFinite() || !std::isfinite(p.fixed_u0))) {
       fail("nominal_point", "a fixed point needs n finite x0 values and a finite u0");
     }
   }
@@ -293,7 +311,8 @@ class GpRobustFnnController {
   void project_gain_block(Block theta_gain) noexcept {
     const Scalar floor(params_.b_hat_floor);
     const Scalar value = weights_.dot(theta_gain);
-    if (value >= floor) return;
+    if (value >= floor)
+      return;
     theta_gain += ((floor - value) / weights_.squaredNorm()) * weights_;
   }
 

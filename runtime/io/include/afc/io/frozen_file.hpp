@@ -1,9 +1,8 @@
 // The frozen parameter file `*.afc.json`, format "afc-params" version 1 (docs/frozen-file.md).
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
 
@@ -16,7 +15,8 @@ inline constexpr int kFrozenVersion = 1;
 /// not trust it: it recomputes the checks from P, Q and kappa (see verify_certificate).
 struct Certificate {
   std::string equation = "Lambda^T P + P Lambda + Q = 0";
-  double relative_residual = 0.0;     ///< ||Lambda^T P + P Lambda + Q||_F / (2||Lambda||_F||P||_F + ||Q||_F)
+  double relative_residual =
+      0.0;  ///< ||Lambda^T P + P Lambda + Q||_F / (2||Lambda||_F||P||_F + ||Q||_F)
   double p_min_eigenvalue = 0.0;      ///< lambda_min(P) > 0
   double q_min_eigenvalue = 0.0;      ///< lambda_min(Q) > 0
   double lambda_max_real_part = 0.0;  ///< spectral abscissa of Lambda (< 0: Hurwitz)

@@ -1,14 +1,13 @@
 // Strict, path-tracking reading of JSON trees (frozen files, and YAML configs converted to JSON).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "afc/io/input_error.hpp"
 
