@@ -11,7 +11,15 @@ endfunction()
 afc_add_test_suite(runtime_tests LABEL unit
   SOURCES runtime/grid_basis_test.cpp runtime/generalized_projection_test.cpp
           runtime/gp_robust_fnn_test.cpp runtime/sha256_test.cpp runtime/frozen_file_test.cpp
+          runtime/blocks_test.cpp runtime/jet_test.cpp runtime/controller_facade_test.cpp
   LIBS afc_runtime_io afc_design)
+
+# The embeddable core must build as C++17 with nothing but the standard library and Eigen.
+add_test(NAME runtime_standalone_cxx17
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+                 -isystem ${EIGEN3_INCLUDE_DIR} -I${PROJECT_SOURCE_DIR}/runtime/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/standalone_cxx17.cpp)
+set_tests_properties(runtime_standalone_cxx17 PROPERTIES LABELS unit)
 
 afc_add_test_suite(design_tests LABEL unit
   SOURCES design/lyapunov_test.cpp design/placement_test.cpp design/pendulum_test.cpp

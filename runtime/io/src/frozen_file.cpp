@@ -312,6 +312,16 @@ FrozenFile parse(const std::string& text, const std::string& source) {
   return out;
 }
 
+runtime::Controller make_controller(const FrozenFile& file) {
+  if (file.scheme == "gp_robust_fnn") {
+    const int n = file.controller.order;
+    return runtime::Controller::from_siso(file.scheme,
+                                          runtime::GpRobustFnnController<double>(file.controller),
+                                          runtime::ControllerShape{n, n + 1, 1});
+  }
+  throw InputError("", "scheme", "unknown scheme '" + file.scheme + "'");
+}
+
 FrozenFile load_frozen_file(const std::string& path) {
   return parse(read_file(path), path);
 }

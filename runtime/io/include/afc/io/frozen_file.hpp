@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "afc/runtime/controller.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
 
 namespace afc::io {
@@ -48,6 +49,9 @@ FrozenFile parse(const std::string& text, const std::string& source);
 FrozenFile load_frozen_file(const std::string& path);
 /// Validates `file` (by parsing what it would write) and writes it atomically.
 void save_frozen_file(const std::string& path, const FrozenFile& file);
+
+/// The registered scheme of `file` behind the type-erased facade (the scheme registry).
+runtime::Controller make_controller(const FrozenFile& file);
 
 /// Relative residual of Lambda^T P + P Lambda + Q = 0 with Lambda = companion(kappa).
 double lyapunov_relative_residual(const Eigen::VectorXd& kappa, const Eigen::MatrixXd& p,
