@@ -12,6 +12,7 @@ afc_add_test_suite(runtime_tests LABEL unit
   SOURCES runtime/grid_basis_test.cpp runtime/generalized_projection_test.cpp
           runtime/gp_robust_fnn_test.cpp runtime/sha256_test.cpp runtime/frozen_file_test.cpp
           runtime/blocks_test.cpp runtime/jet_test.cpp runtime/controller_facade_test.cpp
+          runtime/seed_blocks_test.cpp
   LIBS afc_runtime_io afc_design)
 
 # The embeddable core must build as C++17 with nothing but the standard library and Eigen.

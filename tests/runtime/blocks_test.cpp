@@ -1,10 +1,9 @@
 // Membership shapes, robust modifications, input conditioning: closed forms and invariants.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
-
-#include <Eigen/Cholesky>
 
 #include "afc/runtime/adaptation/modifications.hpp"
 #include "afc/runtime/conditioning/bounds.hpp"
@@ -71,7 +70,8 @@ TEST(Modifications, ProjectionsNeverPushOutward) {
   std::mt19937 rng(2);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 200; ++trial) {
-    Eigen::Vector3d theta(normal(rng), normal(rng), normal(rng)), g(normal(rng), normal(rng), normal(rng));
+    Eigen::Vector3d theta(normal(rng), normal(rng), normal(rng)),
+        g(normal(rng), normal(rng), normal(rng));
     theta *= 2.0 / theta.norm();  // on the sphere of radius 2
     Eigen::Vector3d projected = g;
     const bool acted = apply_ball_projection(theta, projected, 2.0 * (1.0 - 1e-12));
@@ -106,7 +106,8 @@ TEST(Conditioning, RegularisedRightInverseMatchesItsDefinition) {
   std::normal_distribution<double> normal;
   Eigen::MatrixXd g(2, 3);
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 3; ++j) g(i, j) = normal(rng);
+    for (int j = 0; j < 3; ++j)
+      g(i, j) = normal(rng);
   const Eigen::Vector2d v(0.7, -1.3);
   RegularisedRightInverse<double> inverse(2, 1e-3);
   Eigen::VectorXd u(3);

@@ -1,10 +1,9 @@
-#include "afc/runtime/controller.hpp"
-
 #include <gtest/gtest.h>
 
 #include "afc/design/gp_robust_fnn_design.hpp"
 #include "afc/io/frozen_file.hpp"
 #include "afc/io/input_error.hpp"
+#include "afc/runtime/controller.hpp"
 
 namespace afc::io {
 namespace {

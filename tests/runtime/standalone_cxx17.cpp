@@ -15,3 +15,17 @@
 
 template class afc::runtime::GpRobustFnnController<double>;
 template class afc::runtime::GpRobustFnnController<float>;
+#include "afc/runtime/adaptation/improved_projection.hpp"
+#include "afc/runtime/conditioning/gain_guards.hpp"
+#include "afc/runtime/math/filtered_error.hpp"
+#include "afc/runtime/observers/error_observer.hpp"
+#include "afc/runtime/petri/token_layer.hpp"
+#include "afc/runtime/robust/adaptive_compensator.hpp"
+#include "afc/runtime/robust/delta_term.hpp"
+#include "afc/runtime/robust/hinf_term.hpp"
+#include "afc/runtime/type2/simplified_interval_fnn.hpp"
+#include "afc/runtime/type2/type_reduction.hpp"
+
+template class afc::runtime::SimplifiedIntervalFnn<float>;
+template class afc::runtime::ErrorObserver<float>;
+template class afc::runtime::HInfinityDelayTerm<float>;

@@ -56,7 +56,9 @@ class Controller {
   struct SisoModel final : Concept {
     explicit SisoModel(Scheme s) : scheme(std::move(s)) {}
     void reset() noexcept override { scheme.reset(); }
-    void step(const double* x, const double* r, double* u) noexcept override { u[0] = scheme.step(x, r); }
+    void step(const double* x, const double* r, double* u) noexcept override {
+      u[0] = scheme.step(x, r);
+    }
     std::uint32_t faults() const noexcept override { return scheme.faults(); }
     Scheme scheme;
   };

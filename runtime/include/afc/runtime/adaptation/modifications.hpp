@@ -49,9 +49,11 @@ bool apply_ball_projection(const Eigen::MatrixBase<Theta>& theta, Eigen::MatrixB
                            double radius) noexcept {
   using Scalar = typename Theta::Scalar;
   const Scalar norm_squared = theta.squaredNorm();
-  if (!(norm_squared >= Scalar(radius * radius))) return false;
+  if (!(norm_squared >= Scalar(radius * radius)))
+    return false;
   const Scalar outward = theta.dot(g);
-  if (!(outward > Scalar(0))) return false;
+  if (!(outward > Scalar(0)))
+    return false;
   g -= (outward / norm_squared) * theta;
   return true;
 }
@@ -64,7 +66,8 @@ int apply_box_projection(const Eigen::MatrixBase<Theta>& theta, Eigen::MatrixBas
   using Scalar = typename Theta::Scalar;
   int frozen = 0;
   for (Eigen::Index i = 0; i < theta.size(); ++i) {
-    if ((theta[i] >= Scalar(upper) && g[i] > Scalar(0)) || (theta[i] <= Scalar(lower) && g[i] < Scalar(0))) {
+    if ((theta[i] >= Scalar(upper) && g[i] > Scalar(0)) ||
+        (theta[i] <= Scalar(lower) && g[i] < Scalar(0))) {
       g[i] = Scalar(0);
       ++frozen;
     }
@@ -77,8 +80,10 @@ template <typename Theta>
 void clamp_to_box(Eigen::MatrixBase<Theta>& theta, double lower, double upper) noexcept {
   using Scalar = typename Theta::Scalar;
   for (Eigen::Index i = 0; i < theta.size(); ++i) {
-    if (theta[i] > Scalar(upper)) theta[i] = Scalar(upper);
-    if (theta[i] < Scalar(lower)) theta[i] = Scalar(lower);
+    if (theta[i] > Scalar(upper))
+      theta[i] = Scalar(upper);
+    if (theta[i] < Scalar(lower))
+      theta[i] = Scalar(lower);
   }
 }
 

@@ -6,8 +6,10 @@ namespace afc::runtime {
 /// Hard saturation to [-limit, limit].
 template <typename Scalar>
 Scalar saturate(const Scalar& u, double limit) noexcept {
-  if (u > Scalar(limit)) return Scalar(limit);
-  if (u < Scalar(-limit)) return Scalar(-limit);
+  if (u > Scalar(limit))
+    return Scalar(limit);
+  if (u < Scalar(-limit))
+    return Scalar(-limit);
   return u;
 }
 
@@ -33,8 +35,10 @@ class RateLimiter {
   void reset(const Scalar& value) noexcept { previous_ = value; }
   Scalar operator()(const Scalar& request) noexcept {
     Scalar next = request;
-    if (next > previous_ + Scalar(max_step_)) next = previous_ + Scalar(max_step_);
-    if (next < previous_ - Scalar(max_step_)) next = previous_ - Scalar(max_step_);
+    if (next > previous_ + Scalar(max_step_))
+      next = previous_ + Scalar(max_step_);
+    if (next < previous_ - Scalar(max_step_))
+      next = previous_ - Scalar(max_step_);
     previous_ = next;
     return next;
   }

@@ -6,17 +6,22 @@ namespace afc::runtime {
 /// Triangle with feet a < c and peak b in [a, c]: 0 outside (a, c), 1 at b, linear between.
 template <typename Scalar>
 Scalar triangular_membership(const Scalar& z, double a, double b, double c) noexcept {
-  if (!(z > Scalar(a)) || !(z < Scalar(c))) return z == Scalar(b) ? Scalar(1) : Scalar(0);
-  if (z <= Scalar(b)) return (z - Scalar(a)) / Scalar(b - a);  // here a < z <= b, so b > a
-  return (Scalar(c) - z) / Scalar(c - b);                      // here b < z < c, so c > b
+  if (!(z > Scalar(a)) || !(z < Scalar(c)))
+    return z == Scalar(b) ? Scalar(1) : Scalar(0);
+  if (z <= Scalar(b))
+    return (z - Scalar(a)) / Scalar(b - a);  // here a < z <= b, so b > a
+  return (Scalar(c) - z) / Scalar(c - b);    // here b < z < c, so c > b
 }
 
 /// Trapezoid with feet a <= b <= c <= d: rises on [a, b], 1 on [b, c], falls on [c, d].
 template <typename Scalar>
 Scalar trapezoidal_membership(const Scalar& z, double a, double b, double c, double d) noexcept {
-  if (z >= Scalar(b) && z <= Scalar(c)) return Scalar(1);
-  if (!(z > Scalar(a)) || !(z < Scalar(d))) return Scalar(0);
-  if (z < Scalar(b)) return (z - Scalar(a)) / Scalar(b - a);
+  if (z >= Scalar(b) && z <= Scalar(c))
+    return Scalar(1);
+  if (!(z > Scalar(a)) || !(z < Scalar(d)))
+    return Scalar(0);
+  if (z < Scalar(b))
+    return (z - Scalar(a)) / Scalar(b - a);
   return (Scalar(d) - z) / Scalar(d - c);
 }
 
@@ -54,10 +59,11 @@ struct IntervalMembership {
 };
 
 template <typename Scalar>
-IntervalMembership<Scalar> interval_gaussian_uncertain_width(const Scalar& z, double c, double narrow,
-                                                             double wide,
+IntervalMembership<Scalar> interval_gaussian_uncertain_width(const Scalar& z, double c,
+                                                             double narrow, double wide,
                                                              bool half_exponent) noexcept {
-  return {gaussian_membership(z, c, narrow, half_exponent), gaussian_membership(z, c, wide, half_exponent)};
+  return {gaussian_membership(z, c, narrow, half_exponent),
+          gaussian_membership(z, c, wide, half_exponent)};
 }
 
 }  // namespace afc::runtime

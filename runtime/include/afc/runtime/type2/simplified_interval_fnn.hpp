@@ -1,0 +1,154 @@
+// Seed 001's simplified interval type-2 fuzzy neural network (ST2FNN): two-input interval
+// type-2 Gaussian memberships, a full grid of rules over the input pairs, and the q-weighted
+// type reduction that needs no sorting (Mohammadzadeh & Hashemzadeh 2015, eqs. (12)-(17),
+// (21)-(23)).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+namespace afc::runtime {
+
+/// The membership family of one input pair (x_p, x_q): N isotropic 2-D Gaussians with centres
+/// (m_p^j, m_q^j) and an uncertain width in [narrow, wide]:
+///   upper_j = exp(-[(x_p - m_p)^2 + (x_q - m_q)^2] / (2 wide_j^2)),
+///   lower_j = the same with narrow_j  (narrow < wide, so lower <= upper).
+struct PairPartition {
+  std::vector<double> centre_p, centre_q, narrow, wide;
+  std::size_t size() const { return centre_p.size(); }
+};
+
+/// y = (y_r + y_l) / 2 with (eq. (15), (17))
+///   y_r = [q_r sum Zl_j wr_j + (1 - q_r) sum Zu_j wr_j] / [q_r sum Zl + (1 - q_r) sum Zu],
+///   y_l = [q_l sum Zu_j wl_j + (1 - q_l) sum Zl_j wl_j] / [q_l sum Zu + (1 - q_l) sum Zl],
+/// where Zu_j, Zl_j are the products of the upper / lower memberships of rule j over the pairs
+/// (rule order: first pair slowest). Parameters theta = [w_r (M), w_l (M), q_r, q_l]; the gradient
+/// dy/dtheta is the adaptation regressor zeta of eq. (20). Sized at construction; evaluate() does
+/// not allocate.
+template <typename Scalar>
+class SimplifiedIntervalFnn {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  /// Throws std::invalid_argument for an empty pair, mismatched lengths or widths with
+  /// 0 < narrow <= wide violated.
+  explicit SimplifiedIntervalFnn(std::vector<PairPartition> pairs) : pairs_(std::move(pairs)) {
+    if (pairs_.empty())
+      throw std::invalid_argument("ST2FNN: needs at least one input pair");
+    std::size_t rules = 1, sets = 0;
+    for (const auto& p : pairs_) {
+      const std::size_t n = p.size();
+      if (n == 0 || p.centre_q.size() != n || p.narrow.size() != n || p.wide.size() != n) {
+        throw std::invalid_argument(
+            "ST2FNN: each pair needs equal, non-empty centre and width lists");
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!(p.narrow[j] > 0.0) || !(p.wide[j] >= p.narrow[j])) {
+          throw std::invalid_argument("ST2FNN: widths need 0 < narrow <= wide");
+        }
+      }
+      rules *= n;
+      sets += n;
+    }
+    rules_ = rules;
+    upper_sets_.resize(static_cast<Eigen::Index>(sets));
+    lower_sets_.resize(static_cast<Eigen::Index>(sets));
+    upper_.resize(static_cast<Eigen::Index>(rules));
+    lower_.resize(static_cast<Eigen::Index>(rules));
+  }
+
+  std::size_t pair_count() const { return pairs_.size(); }
+  std::size_t rule_count() const { return rules_; }
+  /// 2M + 2
+  std::size_t parameter_count() const { return 2 * rules_ + 2; }
+
+  /// Upper and lower firing strengths of the last evaluate().
+  const Vector& upper_firing() const { return upper_; }
+  const Vector& lower_firing() const { return lower_; }
+
+  /// Evaluates y for inputs z = [x_p1, x_q1, x_p2, x_q2, ...] and parameters theta; writes
+  /// dy/dtheta into `gradient` when it is not null (2M + 2 entries).
+  Scalar evaluate(const Scalar* z, const Scalar* theta, Scalar* gradient) noexcept {
+    using std::exp;
+    std::size_t offset = 0;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const PairPartition& p = pairs_[k];
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        const Scalar dp = z[2 * k] - Scalar(p.centre_p[j]);
+        const Scalar dq = z[2 * k + 1] - Scalar(p.centre_q[j]);
+        const Scalar r2 = dp * dp + dq * dq;
+        upper_sets_[static_cast<Eigen::Index>(offset + j)] =
+            exp(-r2 / Scalar(2.0 * p.wide[j] * p.wide[j]));
+        lower_sets_[static_cast<Eigen::Index>(offset + j)] =
+            exp(-r2 / Scalar(2.0 * p.narrow[j] * p.narrow[j]));
+      }
+      offset += p.size();
+    }
+    // Products over the grid, expanded pair by pair (as in GridBasis).
+    upper_[0] = Scalar(1);
+    lower_[0] = Scalar(1);
+    std::size_t length = 1;
+    offset = 0;
+    for (const auto& p : pairs_) {
+      const std::size_t n = p.size();
+      for (std::size_t a = length; a-- > 0;) {
+        const Scalar bu = upper_[static_cast<Eigen::Index>(a)],
+                     bl = lower_[static_cast<Eigen::Index>(a)];
+        for (std::size_t j = n; j-- > 0;) {
+          upper_[static_cast<Eigen::Index>(a * n + j)] =
+              bu * upper_sets_[static_cast<Eigen::Index>(offset + j)];
+          lower_[static_cast<Eigen::Index>(a * n + j)] =
+              bl * lower_sets_[static_cast<Eigen::Index>(offset + j)];
+        }
+      }
+      length *= n;
+      offset += n;
+    }
+
+    const std::size_t m = rules_;
+    const Scalar* w_r = theta;
+    const Scalar* w_l = theta + m;
+    const Scalar q_r = theta[2 * m], q_l = theta[2 * m + 1];
+    Scalar sum_u(0), sum_l(0), sum_u_wr(0), sum_l_wr(0), sum_u_wl(0), sum_l_wl(0);
+    for (std::size_t j = 0; j < m; ++j) {
+      const Scalar zu = upper_[static_cast<Eigen::Index>(j)],
+                   zl = lower_[static_cast<Eigen::Index>(j)];
+      sum_u += zu;
+      sum_l += zl;
+      sum_u_wr += zu * w_r[j];
+      sum_l_wr += zl * w_r[j];
+      sum_u_wl += zu * w_l[j];
+      sum_l_wl += zl * w_l[j];
+    }
+    const Scalar d_r = q_r * sum_l + (Scalar(1) - q_r) * sum_u;
+    const Scalar d_l = q_l * sum_u + (Scalar(1) - q_l) * sum_l;
+    const Scalar y_r = (q_r * sum_l_wr + (Scalar(1) - q_r) * sum_u_wr) / d_r;
+    const Scalar y_l = (q_l * sum_u_wl + (Scalar(1) - q_l) * sum_l_wl) / d_l;
+    if (gradient != nullptr) {
+      for (std::size_t j = 0; j < m; ++j) {
+        const Scalar zu = upper_[static_cast<Eigen::Index>(j)],
+                     zl = lower_[static_cast<Eigen::Index>(j)];
+        gradient[j] = Scalar(0.5) * (q_r * zl + (Scalar(1) - q_r) * zu) / d_r;
+        gradient[m + j] = Scalar(0.5) * (q_l * zu + (Scalar(1) - q_l) * zl) / d_l;
+      }
+      gradient[2 * m] = Scalar(0.5) * (sum_l_wr * sum_u - sum_u_wr * sum_l) / (d_r * d_r);
+      gradient[2 * m + 1] = Scalar(0.5) * (sum_u_wl * sum_l - sum_l_wl * sum_u) / (d_l * d_l);
+    }
+    y_r_ = y_r;
+    y_l_ = y_l;
+    return Scalar(0.5) * (y_r + y_l);
+  }
+
+  Scalar right_output() const { return y_r_; }
+  Scalar left_output() const { return y_l_; }
+
+ private:
+  std::vector<PairPartition> pairs_;
+  std::size_t rules_ = 0;
+  Vector upper_sets_, lower_sets_, upper_, lower_;
+  Scalar y_r_ = Scalar(0), y_l_ = Scalar(0);
+};
+
+}  // namespace afc::runtime
