@@ -95,3 +95,74 @@ TEST(Lyapunov, UnstableButNonsingularStillSolvesAndSaysSo) {
 
 }  // namespace
 }  // namespace afc::design
+
+namespace afc::design {
+namespace {
+
+Eigen::MatrixXd observer_matrix(const Eigen::VectorXd& ko) {
+  // A - Ko C^T: shift matrix with -Ko in the first column (specs seed-001 2.4).
+  const Eigen::Index n = ko.size();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i + 1 < n; ++i) a(i, i + 1) = 1.0;
+  a.col(0) -= ko;
+  return a;
+}
+
+// Seed 001 10.1 item 1: exact rational solutions (Q = I) of its Examples 2 and 3.
+TEST(LyapunovSeeds, Seed001Examples2And3) {
+  struct Case {
+    Eigen::Vector2d kc, ko;
+    Eigen::Matrix2d pc, po;
+  };
+  const Case cases[] = {
+      {{169, 26}, {80, 1600},
+       (Eigen::Matrix2d() << 87.0 / 26, 1.0 / 338, 1.0 / 338, 85.0 / 4394).finished(),
+       (Eigen::Matrix2d() << 1601.0 / 160, -0.5, -0.5, 8001.0 / 256000).finished()},
+      {{10000, 200}, {1100, 302500},
+       (Eigen::Matrix2d() << 2001.0 / 80, 1.0 / 20000, 1.0 / 20000, 10001.0 / 4000000).finished(),
+       (Eigen::Matrix2d() << 302501.0 / 2200, -0.5, -0.5, 1512501.0 / 665500000).finished()},
+  };
+  for (const Case& c : cases) {
+    const LyapunovResult pc = solve_continuous_lyapunov(runtime::companion_matrix(c.kc), Eigen::Matrix2d::Identity());
+    const LyapunovResult po = solve_continuous_lyapunov(observer_matrix(c.ko), Eigen::Matrix2d::Identity());
+    ASSERT_TRUE(pc.ok() && po.ok());
+    EXPECT_LT(((pc.x - c.pc).array() / c.pc.array().abs().max(1e-300)).abs().maxCoeff(), 1e-11);
+    EXPECT_LT(((po.x - c.po).array() / c.po.array().abs().max(1e-300)).abs().maxCoeff(), 1e-11);
+  }
+}
+
+// Seed 001 Example 1 (n = 4, Q = 1e-3 I, the gains that reproduce the printed P).
+TEST(LyapunovSeeds, Seed001Example1) {
+  const Eigen::Vector4d kc(5184, 2448, 433, 34), ko(100, 3750, 62500, 390625);
+  const Eigen::Matrix4d q = 1e-3 * Eigen::Matrix4d::Identity();
+  const LyapunovResult pc = solve_continuous_lyapunov(runtime::companion_matrix(kc), q);
+  const LyapunovResult po = solve_continuous_lyapunov(observer_matrix(ko), q);
+  ASSERT_TRUE(pc.ok() && po.ok());
+  Eigen::Matrix4d printed_pc;
+  printed_pc << 1.3881, 0.6549, 0.0955, 0, 0.6549, 0.3297, 0.0542, 0.0003, 0.0955, 0.0542, 0.0120, 0.0001, 0,
+      0.0003, 0.0001, 0;
+  EXPECT_LT((pc.x - printed_pc).cwiseAbs().maxCoeff(), 5e-5);  // the paper prints 4 decimals
+  // The spec's values, to half a unit of their last printed digit.
+  EXPECT_NEAR(po.x(0, 0), 313.511725, 5e-7);
+  EXPECT_NEAR(po.x(1, 1), 0.50471375, 5e-9);
+  EXPECT_NEAR(po.x(0, 2), -0.50471375, 5e-9);
+  EXPECT_NEAR(po.x(2, 2), 0.0039625, 5e-8);
+  EXPECT_NEAR(po.x(0, 1), -0.5e-3, 1e-12);  // P12 = -q/2 for Qo = qI
+  EXPECT_NEAR(po.x(0, 3), 0.5e-3, 1e-12);   // P14 = +q/2
+}
+
+// Seed 003 3.5: Lambda_c5 = [-15 -75 -125; 1 0 0; 0 1 0], Q = I, exact P_c5.
+TEST(LyapunovSeeds, Seed003ConsistentP) {
+  Eigen::Matrix3d lambda;
+  lambda << -15, -75, -125, 1, 0, 0, 0, 1, 0;
+  const LyapunovResult r = solve_continuous_lyapunov(lambda, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(r.ok());
+  Eigen::Matrix3d expected;
+  expected << 1903.0 / 50000, 709.0 / 10000, 1.0 / 250, 709.0 / 10000, 1957.0 / 500, 1927.0 / 400, 1.0 / 250,
+      1927.0 / 400, 733.0 / 80;
+  EXPECT_LT((r.x - expected).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_NEAR(r.spectral_abscissa, -5.0, 1e-4);  // triple pole at -5 (eigenvalues ill-conditioned)
+}
+
+}  // namespace
+}  // namespace afc::design
