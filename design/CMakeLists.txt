@@ -4,6 +4,7 @@ add_library(afc_design STATIC
   src/inverted_pendulum.cpp
   src/lyapunov.cpp
   src/placement.cpp
+  src/real_schur.cpp
   src/scenario.cpp)
 add_library(afc::design ALIAS afc_design)
 target_include_directories(afc_design PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -166,3 +166,50 @@ TEST(LyapunovSeeds, Seed003ConsistentP) {
 
 }  // namespace
 }  // namespace afc::design
+
+namespace afc::design {
+namespace {
+
+TEST(DiscreteLyapunov, DiagonalClosedForm) {
+  // A = diag(a): X_ij = Q_ij / (1 - a_i a_j).
+  const Eigen::Vector3d a(0.5, -0.9, 0.2);
+  Eigen::Matrix3d q;
+  q << 2, 0.3, -0.1, 0.3, 1, 0.2, -0.1, 0.2, 3;
+  const LyapunovResult r = solve_discrete_lyapunov(a.asDiagonal(), q);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(r.x(i, j), q(i, j) / (1 - a[i] * a[j]), 1e-14);
+  EXPECT_NEAR(r.spectral_abscissa, 0.9, 1e-15);
+}
+
+TEST(DiscreteLyapunov, RandomSchurStableProblems) {
+  for (int n : {2, 10, 50}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      std::mt19937 rng(seed);
+      std::normal_distribution<double> normal;
+      Eigen::MatrixXd a(n, n), m(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) a(i, j) = normal(rng), m(i, j) = normal(rng);
+      const double radius = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().cwiseAbs().maxCoeff();
+      a *= 0.95 / radius;
+      const Eigen::MatrixXd q = m * m.transpose() + Eigen::MatrixXd::Identity(n, n);
+      const LyapunovResult r = solve_discrete_lyapunov(a, q);
+      ASSERT_TRUE(r.ok()) << r.reason;
+      EXPECT_LT(discrete_lyapunov_residual(a, q, r.x), 1e-14) << "n = " << n;
+      EXPECT_NEAR(r.spectral_abscissa, 0.95, 1e-10);
+      // Schur stable and Q > 0 give X > 0 (discrete Lyapunov theorem).
+      EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(r.x).eigenvalues().minCoeff(), 0.0);
+    }
+  }
+}
+
+TEST(DiscreteLyapunov, ReportsSingularProblems) {
+  Eigen::Matrix2d a;
+  a << 2.0, 0.0, 0.0, 0.5;  // 2 * 0.5 = 1
+  const LyapunovResult r = solve_discrete_lyapunov(a, Eigen::Matrix2d::Identity());
+  EXPECT_EQ(r.status, SolveStatus::kSingular);
+  EXPECT_EQ(r.x.size(), 0);
+}
+
+}  // namespace
+}  // namespace afc::design

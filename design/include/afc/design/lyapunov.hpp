@@ -30,7 +30,8 @@ struct LyapunovResult {
   /// min_{i,j} |lambda_i(A) + lambda_j(A)|: the eigenvalue gap of the Lyapunov operator. It bounds
   /// the separation from above (equal for normal A), so a small value warns of ill-conditioning.
   double eigenvalue_gap = 0.0;
-  /// max Re lambda(A): < 0 means A is Hurwitz, and then X > 0 whenever Q > 0 (Lemma 1).
+  /// Continuous: max Re lambda(A) (< 0: Hurwitz, and then X > 0 whenever Q > 0, Lemma 1).
+  /// Discrete: the spectral radius max |lambda(A)| (< 1: Schur stable).
   double spectral_abscissa = 0.0;
   int refinement_steps = 0;
 
@@ -46,5 +47,15 @@ LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::
 /// The relative residual used above, for any candidate X.
 double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                     const Eigen::MatrixXd& x);
+
+/// Discrete Lyapunov (Stein) equation A^T X A - X + Q = 0 by the same method: real Schur form,
+/// T^T Y T - Y = -U^T Q U solved block by block, refinement. The eigenvalue gap is
+/// min |1 - lambda_i lambda_j| and `spectral_abscissa` holds the spectral radius.
+LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                       const LyapunovOptions& options = {});
+
+/// ||A^T X A - X + Q||_F / ((||A||_F^2 + 1) ||X||_F + ||Q||_F)
+double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                  const Eigen::MatrixXd& x);
 
 }  // namespace afc::design
