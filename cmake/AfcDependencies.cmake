@@ -4,6 +4,8 @@ find_package(PkgConfig REQUIRED)
 
 # runtime (headers only) and everything above it.
 find_package(Eigen3 3.4 REQUIRED CONFIG)
+# design: ordered (generalised) Schur forms for the Riccati solvers (resolves to OpenBLAS).
+find_package(LAPACK REQUIRED)
 # runtime/io: the frozen parameter file.
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).

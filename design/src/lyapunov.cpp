@@ -27,7 +27,8 @@ Eigen::MatrixXd sylvester_operator(const Eigen::MatrixXd& l, const Eigen::Matrix
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(p * q, p * q);
   for (Eigen::Index col = 0; col < q; ++col) {
     k.block(col * p, col * p, p, p) += l;
-    for (Eigen::Index i = 0; i < q; ++i) k.block(col * p, i * p, p, p).diagonal().array() += r(i, col);
+    for (Eigen::Index i = 0; i < q; ++i)
+      k.block(col * p, i * p, p, p).diagonal().array() += r(i, col);
   }
   return k;
 }
@@ -37,7 +38,8 @@ Eigen::MatrixXd stein_operator(const Eigen::MatrixXd& l, const Eigen::MatrixXd& 
   const Eigen::Index p = l.rows(), q = r.rows();
   Eigen::MatrixXd k(p * q, p * q);
   for (Eigen::Index col = 0; col < q; ++col)
-    for (Eigen::Index i = 0; i < q; ++i) k.block(col * p, i * p, p, p) = r(i, col) * l;
+    for (Eigen::Index i = 0; i < q; ++i)
+      k.block(col * p, i * p, p, p) = r(i, col) * l;
   k -= Eigen::MatrixXd::Identity(p * q, p * q);
   return k;
 }
@@ -52,19 +54,23 @@ Eigen::MatrixXd solve_continuous_schur(const RealSchurForm& f, const Eigen::Matr
     for (std::size_t bl = bk; bl < f.blocks.size(); ++bl) {
       const Eigen::Index sl = f.blocks[bl].start, q = f.blocks[bl].size;
       Eigen::MatrixXd rhs = c.block(sk, sl, p, q);
-      if (sk > 0) rhs.noalias() -= t.block(0, sk, sk, p).transpose() * y.block(0, sl, sk, q);
-      if (sl > 0) rhs.noalias() -= y.block(sk, 0, p, sl) * t.block(0, sl, sl, q);
-      const Eigen::MatrixXd z =
-          solve_block(sylvester_operator(t.block(sk, sk, p, p).transpose(), t.block(sl, sl, q, q)), rhs);
+      if (sk > 0)
+        rhs.noalias() -= t.block(0, sk, sk, p).transpose() * y.block(0, sl, sk, q);
+      if (sl > 0)
+        rhs.noalias() -= y.block(sk, 0, p, sl) * t.block(0, sl, sl, q);
+      const Eigen::MatrixXd z = solve_block(
+          sylvester_operator(t.block(sk, sk, p, p).transpose(), t.block(sl, sl, q, q)), rhs);
       y.block(sk, sl, p, q) = z;
-      if (bl != bk) y.block(sl, sk, q, p) = z.transpose();
+      if (bl != bk)
+        y.block(sl, sk, q, p) = z.transpose();
     }
   }
   return y;
 }
 
 // T^T Y T - Y = C, T quasi-upper-triangular. With G_k = sum_{i<k} T_ik^T Y_i (the known part of
-// block row k of T^T Y):  (T^T Y T)_kl = G_k T_{:,l} + T_kk^T sum_{j<l} Y_kj T_jl + T_kk^T Y_kl T_ll.
+// block row k of T^T Y):  (T^T Y T)_kl = G_k T_{:,l} + T_kk^T sum_{j<l} Y_kj T_jl + T_kk^T Y_kl
+// T_ll.
 Eigen::MatrixXd solve_discrete_schur(const RealSchurForm& f, const Eigen::MatrixXd& c) {
   const Eigen::MatrixXd& t = f.t;
   const Eigen::Index n = t.rows();
@@ -72,13 +78,15 @@ Eigen::MatrixXd solve_discrete_schur(const RealSchurForm& f, const Eigen::Matrix
   for (std::size_t bk = 0; bk < f.blocks.size(); ++bk) {
     const Eigen::Index sk = f.blocks[bk].start, p = f.blocks[bk].size;
     Eigen::MatrixXd g = Eigen::MatrixXd::Zero(p, n);
-    if (sk > 0) g.noalias() = t.block(0, sk, sk, p).transpose() * y.topRows(sk);
+    if (sk > 0)
+      g.noalias() = t.block(0, sk, sk, p).transpose() * y.topRows(sk);
     const Eigen::MatrixXd tkk_t = t.block(sk, sk, p, p).transpose();
     for (std::size_t bl = 0; bl < f.blocks.size(); ++bl) {
       const Eigen::Index sl = f.blocks[bl].start, q = f.blocks[bl].size;
       Eigen::MatrixXd rhs = c.block(sk, sl, p, q);
       rhs.noalias() -= g.leftCols(sl + q) * t.block(0, sl, sl + q, q);
-      if (sl > 0) rhs.noalias() -= tkk_t * (y.block(sk, 0, p, sl) * t.block(0, sl, sl, q));
+      if (sl > 0)
+        rhs.noalias() -= tkk_t * (y.block(sk, 0, p, sl) * t.block(0, sl, sl, q));
       y.block(sk, sl, p, q) = solve_block(stein_operator(tkk_t, t.block(sl, sl, q, q)), rhs);
     }
   }
@@ -87,10 +95,12 @@ Eigen::MatrixXd solve_discrete_schur(const RealSchurForm& f, const Eigen::Matrix
 
 enum class Kind { kContinuous, kDiscrete };
 
-LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q, const LyapunovOptions& options) {
+LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                     const LyapunovOptions& options) {
   LyapunovResult result;
   result.reason = detail::check_lyapunov_inputs(a, q);
-  if (!result.reason.empty()) return result;
+  if (!result.reason.empty())
+    return result;
 
   const RealSchurForm f = detail::real_schur(a);
   if (!f.ok) {
@@ -102,21 +112,25 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
   result.eigenvalue_gap = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < f.eigenvalues.size(); ++i) {
     const auto& li = f.eigenvalues[i];
-    result.spectral_abscissa = std::max(result.spectral_abscissa, kind == Kind::kContinuous ? li.real() : std::abs(li));
+    result.spectral_abscissa =
+        std::max(result.spectral_abscissa, kind == Kind::kContinuous ? li.real() : std::abs(li));
     for (std::size_t j = i; j < f.eigenvalues.size(); ++j) {
       const auto& lj = f.eigenvalues[j];
       result.eigenvalue_gap =
-          std::min(result.eigenvalue_gap, kind == Kind::kContinuous ? std::abs(li + lj) : std::abs(1.0 - li * lj));
+          std::min(result.eigenvalue_gap,
+                   kind == Kind::kContinuous ? std::abs(li + lj) : std::abs(1.0 - li * lj));
     }
   }
-  const double scale = kind == Kind::kContinuous ? std::max(a.norm(), std::numeric_limits<double>::min())
-                                                  : std::max(1.0, a.squaredNorm());
+  const double scale = kind == Kind::kContinuous
+                           ? std::max(a.norm(), std::numeric_limits<double>::min())
+                           : std::max(1.0, a.squaredNorm());
   if (result.eigenvalue_gap <= options.singularity_tolerance * scale) {
     result.status = SolveStatus::kSingular;
-    result.reason = std::string("A has eigenvalues with ") +
-                    (kind == Kind::kContinuous ? "lambda_i + lambda_j ~ 0" : "lambda_i lambda_j ~ 1") +
-                    " (gap " + std::to_string(result.eigenvalue_gap) +
-                    "): the Lyapunov equation has no unique solution";
+    result.reason =
+        std::string("A has eigenvalues with ") +
+        (kind == Kind::kContinuous ? "lambda_i + lambda_j ~ 0" : "lambda_i lambda_j ~ 1") +
+        " (gap " + std::to_string(result.eigenvalue_gap) +
+        "): the Lyapunov equation has no unique solution";
     return result;
   }
 
@@ -124,16 +138,19 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
   auto solve_for = [&](const Eigen::MatrixXd& rhs_q) {
     Eigen::MatrixXd c = -(f.u.transpose() * rhs_q * f.u);
     c = 0.5 * (c + c.transpose());
-    const Eigen::MatrixXd y = kind == Kind::kContinuous ? solve_continuous_schur(f, c) : solve_discrete_schur(f, c);
+    const Eigen::MatrixXd y =
+        kind == Kind::kContinuous ? solve_continuous_schur(f, c) : solve_discrete_schur(f, c);
     const Eigen::MatrixXd x = f.u * y * f.u.transpose();
     return Eigen::MatrixXd(0.5 * (x + x.transpose()));
   };
   auto residual_of = [&](const Eigen::MatrixXd& x) {
-    return kind == Kind::kContinuous ? continuous_lyapunov_residual(a, q, x) : discrete_lyapunov_residual(a, q, x);
+    return kind == Kind::kContinuous ? continuous_lyapunov_residual(a, q, x)
+                                     : discrete_lyapunov_residual(a, q, x);
   };
   auto residual_matrix = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
-    const Eigen::MatrixXd r = kind == Kind::kContinuous ? Eigen::MatrixXd(a.transpose() * x + x * a + q)
-                                                         : Eigen::MatrixXd(a.transpose() * x * a - x + q);
+    const Eigen::MatrixXd r = kind == Kind::kContinuous
+                                  ? Eigen::MatrixXd(a.transpose() * x + x * a + q)
+                                  : Eigen::MatrixXd(a.transpose() * x * a - x + q);
     return 0.5 * (r + r.transpose());
   };
 
@@ -143,7 +160,8 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     // The error D = X* - X solves the same equation with Q replaced by the residual.
     const Eigen::MatrixXd candidate = x + solve_for(residual_matrix(x));
     const double candidate_residual = residual_of(candidate);
-    if (!(candidate_residual < residual)) break;
+    if (!(candidate_residual < residual))
+      break;
     x = candidate;
     residual = candidate_residual;
     result.refinement_steps = step + 1;
@@ -161,13 +179,15 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
 }  // namespace
 
-double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
+double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                    const Eigen::MatrixXd& x) {
   const Eigen::MatrixXd r = a.transpose() * x + x * a + q;
   const double scale = 2.0 * a.norm() * x.norm() + q.norm();
   return scale > 0.0 ? r.norm() / scale : r.norm();
 }
 
-double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
+double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                  const Eigen::MatrixXd& x) {
   const Eigen::MatrixXd r = a.transpose() * x * a - x + q;
   const double scale = (a.squaredNorm() + 1.0) * x.norm() + q.norm();
   return scale > 0.0 ? r.norm() / scale : r.norm();

@@ -2,10 +2,9 @@
 // shared by the Schur-based matrix-equation solvers.
 #pragma once
 
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace afc::design::detail {
 

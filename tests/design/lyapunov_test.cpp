@@ -103,7 +103,8 @@ Eigen::MatrixXd observer_matrix(const Eigen::VectorXd& ko) {
   // A - Ko C^T: shift matrix with -Ko in the first column (specs seed-001 2.4).
   const Eigen::Index n = ko.size();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index i = 0; i + 1 < n; ++i) a(i, i + 1) = 1.0;
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+    a(i, i + 1) = 1.0;
   a.col(0) -= ko;
   return a;
 }
@@ -115,16 +116,20 @@ TEST(LyapunovSeeds, Seed001Examples2And3) {
     Eigen::Matrix2d pc, po;
   };
   const Case cases[] = {
-      {{169, 26}, {80, 1600},
+      {{169, 26},
+       {80, 1600},
        (Eigen::Matrix2d() << 87.0 / 26, 1.0 / 338, 1.0 / 338, 85.0 / 4394).finished(),
        (Eigen::Matrix2d() << 1601.0 / 160, -0.5, -0.5, 8001.0 / 256000).finished()},
-      {{10000, 200}, {1100, 302500},
+      {{10000, 200},
+       {1100, 302500},
        (Eigen::Matrix2d() << 2001.0 / 80, 1.0 / 20000, 1.0 / 20000, 10001.0 / 4000000).finished(),
        (Eigen::Matrix2d() << 302501.0 / 2200, -0.5, -0.5, 1512501.0 / 665500000).finished()},
   };
   for (const Case& c : cases) {
-    const LyapunovResult pc = solve_continuous_lyapunov(runtime::companion_matrix(c.kc), Eigen::Matrix2d::Identity());
-    const LyapunovResult po = solve_continuous_lyapunov(observer_matrix(c.ko), Eigen::Matrix2d::Identity());
+    const LyapunovResult pc =
+        solve_continuous_lyapunov(runtime::companion_matrix(c.kc), Eigen::Matrix2d::Identity());
+    const LyapunovResult po =
+        solve_continuous_lyapunov(observer_matrix(c.ko), Eigen::Matrix2d::Identity());
     ASSERT_TRUE(pc.ok() && po.ok());
     EXPECT_LT(((pc.x - c.pc).array() / c.pc.array().abs().max(1e-300)).abs().maxCoeff(), 1e-11);
     EXPECT_LT(((po.x - c.po).array() / c.po.array().abs().max(1e-300)).abs().maxCoeff(), 1e-11);
@@ -139,8 +144,8 @@ TEST(LyapunovSeeds, Seed001Example1) {
   const LyapunovResult po = solve_continuous_lyapunov(observer_matrix(ko), q);
   ASSERT_TRUE(pc.ok() && po.ok());
   Eigen::Matrix4d printed_pc;
-  printed_pc << 1.3881, 0.6549, 0.0955, 0, 0.6549, 0.3297, 0.0542, 0.0003, 0.0955, 0.0542, 0.0120, 0.0001, 0,
-      0.0003, 0.0001, 0;
+  printed_pc << 1.3881, 0.6549, 0.0955, 0, 0.6549, 0.3297, 0.0542, 0.0003, 0.0955, 0.0542, 0.0120,
+      0.0001, 0, 0.0003, 0.0001, 0;
   EXPECT_LT((pc.x - printed_pc).cwiseAbs().maxCoeff(), 5e-5);  // the paper prints 4 decimals
   // The spec's values, to half a unit of their last printed digit.
   EXPECT_NEAR(po.x(0, 0), 313.511725, 5e-7);
@@ -158,8 +163,8 @@ TEST(LyapunovSeeds, Seed003ConsistentP) {
   const LyapunovResult r = solve_continuous_lyapunov(lambda, Eigen::Matrix3d::Identity());
   ASSERT_TRUE(r.ok());
   Eigen::Matrix3d expected;
-  expected << 1903.0 / 50000, 709.0 / 10000, 1.0 / 250, 709.0 / 10000, 1957.0 / 500, 1927.0 / 400, 1.0 / 250,
-      1927.0 / 400, 733.0 / 80;
+  expected << 1903.0 / 50000, 709.0 / 10000, 1.0 / 250, 709.0 / 10000, 1957.0 / 500, 1927.0 / 400,
+      1.0 / 250, 1927.0 / 400, 733.0 / 80;
   EXPECT_LT((r.x - expected).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_NEAR(r.spectral_abscissa, -5.0, 1e-4);  // triple pole at -5 (eigenvalues ill-conditioned)
 }
@@ -178,7 +183,8 @@ TEST(DiscreteLyapunov, DiagonalClosedForm) {
   const LyapunovResult r = solve_discrete_lyapunov(a.asDiagonal(), q);
   ASSERT_TRUE(r.ok()) << r.reason;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(r.x(i, j), q(i, j) / (1 - a[i] * a[j]), 1e-14);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(r.x(i, j), q(i, j) / (1 - a[i] * a[j]), 1e-14);
   EXPECT_NEAR(r.spectral_abscissa, 0.9, 1e-15);
 }
 
@@ -189,8 +195,10 @@ TEST(DiscreteLyapunov, RandomSchurStableProblems) {
       std::normal_distribution<double> normal;
       Eigen::MatrixXd a(n, n), m(n, n);
       for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) a(i, j) = normal(rng), m(i, j) = normal(rng);
-      const double radius = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().cwiseAbs().maxCoeff();
+        for (int j = 0; j < n; ++j)
+          a(i, j) = normal(rng), m(i, j) = normal(rng);
+      const double radius =
+          Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().cwiseAbs().maxCoeff();
       a *= 0.95 / radius;
       const Eigen::MatrixXd q = m * m.transpose() + Eigen::MatrixXd::Identity(n, n);
       const LyapunovResult r = solve_discrete_lyapunov(a, q);

@@ -1,0 +1,64 @@
+// Algebraic Riccati equations (DESIGN.md conventions):
+//   CARE  A^T X + X A - X G X + Q = 0,  G = B R^{-1} B^T or any symmetric (possibly indefinite) G
+//   DARE  A^T X A - X - A^T X B (R + B^T X B)^{-1} B^T X A + Q = 0
+// The stabilising solution is returned.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "afc/design/lyapunov.hpp"
+
+namespace afc::design {
+
+enum class RiccatiStatus {
+  kOk,
+  kInvalidInput,           ///< sizes, NaN/Inf, asymmetric Q or G, R not positive definite
+  kNoStabilisingSolution,  ///< eigenvalues on the stability boundary, or a singular basis
+};
+
+struct RiccatiOptions {
+  int max_newton_steps = 8;  ///< refinement after the Schur solve (stops when it stops helping)
+  /// |Re lambda| (CARE) or ||lambda| - 1| (DARE) below this times the matrix norm counts as on
+  /// the boundary: no stabilising solution.
+  double boundary_tolerance = 1e-10;
+};
+
+struct RiccatiResult {
+  RiccatiStatus status = RiccatiStatus::kInvalidInput;
+  std::string reason;
+  Eigen::MatrixXd x;  ///< empty unless kOk
+  /// CARE: ||R(X)||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||X||_F^2 ||G||_F);
+  /// DARE: ||R(X)||_F / (||Q||_F + ||X||_F + ||A^T X A||_F + ||A^T X B K||_F).
+  double relative_residual = 0.0;
+  /// CARE: max Re lambda(A - G X) (< 0); DARE: spectral radius of A - B K (< 1).
+  double closed_loop_abscissa = 0.0;
+  int newton_steps = 0;
+  bool ok() const { return status == RiccatiStatus::kOk; }
+};
+
+/// CARE with G = B R^{-1} B^T. Laub's Schur method on the Hamiltonian [A -G; -Q -A^T] (LAPACK
+/// dgees with the stable eigenvalues ordered first), after scaling X = alpha X~ so that alpha G
+/// and Q / alpha have equal norms, then Newton-Kleinman refinement with exact line search.
+RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options = {});
+/// CARE with a given symmetric G (H-infinity-type equations allow G indefinite).
+RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                const Eigen::MatrixXd& q, const RiccatiOptions& options = {});
+/// DARE: generalised Schur form of the symplectic pencil [A 0; -Q I] - lambda [I G; 0 A^T]
+/// (LAPACK dgges, eigenvalues inside the unit circle first), then Newton-Hewer refinement.
+RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options = {});
+
+/// LQR state feedback K = R^{-1} B^T X from the CARE (u = -K x).
+Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r,
+                         const Eigen::MatrixXd& x);
+
+double care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Eigen::MatrixXd& q,
+                     const Eigen::MatrixXd& x);
+double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                     const Eigen::MatrixXd& r, const Eigen::MatrixXd& x);
+
+}  // namespace afc::design

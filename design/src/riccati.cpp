@@ -1,0 +1,333 @@
+#include "afc/design/riccati.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "real_schur.hpp"
+
+// LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
+// gfortran; one hidden length argument follows per CHARACTER argument.
+extern "C" {
+void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, const double*),
+            const int* n, double* a, const int* lda, int* sdim, double* wr, double* wi, double* vs,
+            const int* ldvs, double* work, const int* lwork, int* bwork, int* info, std::size_t,
+            std::size_t);
+void dgges_(const char* jobvsl, const char* jobvsr, const char* sort,
+            int (*selctg)(const double*, const double*, const double*), const int* n, double* a,
+            const int* lda, double* b, const int* ldb, int* sdim, double* alphar, double* alphai,
+            double* beta, double* vsl, const int* ldvsl, double* vsr, const int* ldvsr,
+            double* work, const int* lwork, int* bwork, int* info, std::size_t, std::size_t,
+            std::size_t);
+}
+
+namespace afc::design {
+namespace {
+
+int select_left_half_plane(const double* re, const double* /*im*/) {
+  return *re < 0.0 ? 1 : 0;
+}
+int select_inside_unit_circle(const double* ar, const double* ai, const double* beta) {
+  return std::hypot(*ar, *ai) < std::abs(*beta) ? 1 : 0;
+}
+
+std::string check_square(const Eigen::MatrixXd& m, Eigen::Index n, const char* name) {
+  if (m.rows() != n || m.cols() != n) {
+    return std::string(name) + " must be " + std::to_string(n) + "x" + std::to_string(n) +
+           " (got " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + ")";
+  }
+  if (!m.allFinite())
+    return std::string(name) + " must be finite (found NaN or Inf)";
+  return {};
+}
+
+bool symmetric(const Eigen::MatrixXd& m) {
+  return (m - m.transpose()).norm() <=
+         1e-13 * std::max(1.0, m.norm()) * static_cast<double>(m.rows());
+}
+
+// Validates A, Q (and G or B, R) and forms G = B R^{-1} B^T. Empty string when valid.
+std::string check_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd* b,
+                         const Eigen::MatrixXd* r, const Eigen::MatrixXd& q) {
+  const Eigen::Index n = a.rows();
+  if (n == 0 || a.cols() != n)
+    return "A must be square and non-empty";
+  if (!a.allFinite())
+    return "A must be finite (found NaN or Inf)";
+  std::string why = check_square(q, n, "Q");
+  if (!why.empty())
+    return why;
+  if (!symmetric(q))
+    return "Q must be symmetric";
+  if (b != nullptr) {
+    if (b->rows() != n || b->cols() == 0)
+      return "B must have " + std::to_string(n) + " rows and at least one column";
+    if (!b->allFinite())
+      return "B must be finite (found NaN or Inf)";
+    why = check_square(*r, b->cols(), "R");
+    if (!why.empty())
+      return why;
+    if (!symmetric(*r))
+      return "R must be symmetric";
+    if (Eigen::LLT<Eigen::MatrixXd>(*r).info() != Eigen::Success)
+      return "R must be positive definite";
+  }
+  return {};
+}
+
+Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& m) {
+  return 0.5 * (m + m.transpose());
+}
+
+// X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2].
+bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd y1 = basis.topRows(n), y2 = basis.bottomRows(n);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(y1.transpose());
+  if (!lu.isInvertible() || lu.rcond() < 1e-14)
+    return false;
+  x = symmetric_part(lu.solve(y2.transpose()).transpose());
+  return x.allFinite();
+}
+
+double max_real_part(const Eigen::MatrixXd& m) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().real().maxCoeff();
+}
+double spectral_radius(const Eigen::MatrixXd& m) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+Eigen::MatrixXd care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                     const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
+  return symmetric_part(a.transpose() * x + x * a - x * g * x + q);
+}
+
+RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                        const Eigen::MatrixXd& q, const RiccatiOptions& options) {
+  RiccatiResult result;
+  const int n = static_cast<int>(a.rows());
+  // Scaling X = alpha X~: A^T X~ + X~ A - X~ (alpha G) X~ + Q / alpha = 0.
+  const double g_norm = g.norm(), q_norm = q.norm();
+  const double alpha = g_norm > 0.0 && q_norm > 0.0 ? std::sqrt(q_norm / g_norm) : 1.0;
+  Eigen::MatrixXd h(2 * n, 2 * n);
+  h << a, -alpha * g, -q / alpha, -a.transpose();
+
+  // Ordered real Schur form of the Hamiltonian: its stable invariant subspace gives X.
+  const int m = 2 * n;
+  int sdim = 0, info = 0, lwork = -1;
+  std::vector<double> wr(m), wi(m);
+  Eigen::MatrixXd vs(m, m);
+  std::vector<int> bwork(m);
+  double query = 0.0;
+  dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
+         &m, &query, &lwork, bwork.data(), &info, 1, 1);
+  lwork = static_cast<int>(query);
+  std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
+  dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
+         &m, work.data(), &lwork, bwork.data(), &info, 1, 1);
+  if (info != 0 && info != m + 2) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = "LAPACK dgees failed (info " + std::to_string(info) + ")";
+    return result;
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i)
+    closest = std::min(closest, std::abs(wr[i]));
+  const double h_norm =
+      std::max(1.0, std::sqrt(a.squaredNorm() * 2 + alpha * alpha * g.squaredNorm() +
+                              q.squaredNorm() / (alpha * alpha)));
+  if (closest <= options.boundary_tolerance * h_norm || sdim != n) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason =
+        "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
+        " of) the imaginary axis: no stabilising solution (is (A, B) stabilisable and (Q, A) "
+        "detectable?)";
+    return result;
+  }
+  Eigen::MatrixXd x;
+  if (!solution_from_basis(vs.leftCols(n), n, x)) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason =
+        "the stable invariant subspace has a singular upper block: no stabilising solution";
+    return result;
+  }
+  x *= alpha;
+
+  // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
+  // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N.
+  double residual = care_residual(a, g, q, x);
+  for (int step = 0; step < options.max_newton_steps; ++step) {
+    const Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x);
+    const LyapunovResult l = solve_continuous_lyapunov(a - g * x, rx);
+    if (!l.ok())
+      break;
+    const Eigen::MatrixXd& dn = l.x;
+    const Eigen::MatrixXd v = dn * g * dn;
+    // f(t) = ||(1 - t) R - t^2 V||^2: minimise over t in [0, 2] on a fine grid then polish.
+    const double rr = rx.squaredNorm(), rv = (rx.array() * v.array()).sum(), vv = v.squaredNorm();
+    auto f = [&](double t) {
+      return (1 - t) * (1 - t) * rr - 2 * (1 - t) * t * t * rv + t * t * t * t * vv;
+    };
+    double best_t = 1.0, best_f = f(1.0);
+    for (int i = 0; i <= 200; ++i) {
+      const double t = 0.01 * i;
+      if (f(t) < best_f)
+        best_f = f(t), best_t = t;
+    }
+    const Eigen::MatrixXd candidate = symmetric_part(x + best_t * dn);
+    const double candidate_residual = care_residual(a, g, q, candidate);
+    if (!(candidate_residual < residual))
+      break;
+    x = candidate;
+    residual = candidate_residual;
+    result.newton_steps = step + 1;
+  }
+  result.closed_loop_abscissa = max_real_part(a - g * x);
+  if (!(result.closed_loop_abscissa < 0.0)) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = "the computed solution does not stabilise A - G X";
+    return result;
+  }
+  result.status = RiccatiStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
+}
+
+}  // namespace
+
+double care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Eigen::MatrixXd& q,
+                     const Eigen::MatrixXd& x) {
+  const double scale = q.norm() + 2.0 * a.norm() * x.norm() + x.squaredNorm() * g.norm();
+  const double r = care_residual_matrix(a, g, q, x).norm();
+  return scale > 0.0 ? r / scale : r;
+}
+
+Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r,
+                         const Eigen::MatrixXd& x) {
+  return r.llt().solve(b.transpose() * x);
+}
+
+RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options) {
+  RiccatiResult result;
+  result.reason = check_inputs(a, &b, &r, q);
+  if (!result.reason.empty())
+    return result;
+  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
+  return care_core(a, g, q, options);
+}
+
+RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                const Eigen::MatrixXd& q, const RiccatiOptions& options) {
+  RiccatiResult result;
+  result.reason = check_inputs(a, nullptr, nullptr, q);
+  if (result.reason.empty())
+    result.reason = check_square(g, a.rows(), "G");
+  if (result.reason.empty() && !symmetric(g))
+    result.reason = "G must be symmetric";
+  if (!result.reason.empty())
+    return result;
+  return care_core(a, g, q, options);
+}
+
+double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                     const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd btx = b.transpose() * x;
+  const Eigen::MatrixXd k = (r + btx * b).ldlt().solve(btx * a);
+  const Eigen::MatrixXd atxa = a.transpose() * x * a;
+  const Eigen::MatrixXd feedback = a.transpose() * btx.transpose() * k;
+  const Eigen::MatrixXd res = symmetric_part(atxa - x - feedback + q);
+  const double scale = q.norm() + x.norm() + atxa.norm() + feedback.norm();
+  return scale > 0.0 ? res.norm() / scale : res.norm();
+}
+
+RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options) {
+  RiccatiResult result;
+  result.reason = check_inputs(a, &b, &r, q);
+  if (!result.reason.empty())
+    return result;
+  const int n = static_cast<int>(a.rows()), m = 2 * n;
+  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(m, m), mm = Eigen::MatrixXd::Zero(m, m);
+  l.topLeftCorner(n, n) = a;
+  l.bottomLeftCorner(n, n) = -q;
+  l.bottomRightCorner(n, n).setIdentity();
+  mm.topLeftCorner(n, n).setIdentity();
+  mm.topRightCorner(n, n) = g;
+  mm.bottomRightCorner(n, n) = a.transpose();
+
+  int sdim = 0, info = 0, lwork = -1;
+  std::vector<double> ar(m), ai(m), beta(m);
+  Eigen::MatrixXd vsl(m, m), vsr(m, m);
+  std::vector<int> bwork(m);
+  double query = 0.0;
+  dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
+         ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, &query, &lwork,
+         bwork.data(), &info, 1, 1, 1);
+  lwork = static_cast<int>(query);
+  std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
+  dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
+         ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, work.data(), &lwork,
+         bwork.data(), &info, 1, 1, 1);
+  if (info != 0 && info != m + 2) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = "LAPACK dgges failed (info " + std::to_string(info) + ")";
+    return result;
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    closest =
+        std::min(closest, std::abs(std::hypot(ar[i], ai[i]) - std::abs(beta[i])) /
+                              std::max({std::hypot(ar[i], ai[i]), std::abs(beta[i]), 1e-300}));
+  }
+  if (closest <= options.boundary_tolerance || sdim != n) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason =
+        "the symplectic pencil has eigenvalues on (or within " + std::to_string(closest) +
+        " of) the unit circle: no stabilising solution (is (A, B) stabilisable and (Q, A) "
+        "detectable?)";
+    return result;
+  }
+  Eigen::MatrixXd x;
+  if (!solution_from_basis(vsr.leftCols(n), n, x)) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason =
+        "the stable deflating subspace has a singular upper block: no stabilising solution";
+    return result;
+  }
+  // Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k.
+  double residual = dare_residual(a, b, q, r, x);
+  for (int step = 0; step < options.max_newton_steps; ++step) {
+    const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
+    const LyapunovResult s =
+        solve_discrete_lyapunov(a - b * k, symmetric_part(q + k.transpose() * r * k));
+    if (!s.ok())
+      break;
+    const double candidate_residual = dare_residual(a, b, q, r, s.x);
+    if (!(candidate_residual < residual))
+      break;
+    x = s.x;
+    residual = candidate_residual;
+    result.newton_steps = step + 1;
+  }
+  const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
+  result.closed_loop_abscissa = spectral_radius(a - b * k);
+  if (!(result.closed_loop_abscissa < 1.0)) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = "the computed solution does not stabilise A - B K";
+    return result;
+  }
+  result.status = RiccatiStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
+}
+
+}  // namespace afc::design

@@ -1,0 +1,134 @@
+#include "afc/design/riccati.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+
+namespace afc::design {
+namespace {
+
+// The SLICOT SB02MD / Octave values of ../shared/DEPENDENCIES.md: A = [0 1; -100 -20], B = [0; 1].
+TEST(Care, MatchesSlicotOnTheDependencyCheck) {
+  const Eigen::Matrix2d a = (Eigen::Matrix2d() << 0, 1, -100, -20).finished();
+  const Eigen::Vector2d b(0, 1);
+  const RiccatiResult r =
+      solve_care(a, b, Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Identity(1, 1));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const Eigen::Matrix2d slicot =
+      (Eigen::Matrix2d() << 2.62353115, 0.00499988, 0.00499988, 0.02523407).finished();
+  EXPECT_LT((r.x - slicot).cwiseAbs().maxCoeff(), 5e-9);  // SLICOT's printed 8 decimals
+  EXPECT_LT(r.relative_residual, 1e-15);
+  const Eigen::MatrixXd k = lqr_gain(b, Eigen::MatrixXd::Identity(1, 1), r.x);
+  EXPECT_NEAR(k(0, 0), 0.00499988, 5e-9);
+  EXPECT_NEAR(k(0, 1), 0.02523407, 5e-9);
+}
+
+TEST(Care, ScalarClosedForm) {
+  // 2 a x - x^2 b^2 / r + q = 0, stabilising root x = r (a + sqrt(a^2 + b^2 q / r)) / b^2.
+  for (double a : {-2.0, 0.0, 3.0}) {
+    const double b = 0.7, q = 2.0, rr = 0.5;
+    const RiccatiResult r =
+        solve_care(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                   Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, rr));
+    ASSERT_TRUE(r.ok()) << r.reason;
+    EXPECT_NEAR(r.x(0, 0), rr * (a + std::sqrt(a * a + b * b * q / rr)) / (b * b), 1e-13);
+    EXPECT_LT(r.closed_loop_abscissa, 0.0);
+  }
+}
+
+TEST(Care, Seed003CrossCheckWithIdentityG) {
+  // specs seed-003 3.4: A = F0, G = I, Q = I.
+  Eigen::Matrix3d f0;
+  f0 << 1024, 64, 0, -1, 0, 0, 0, 0, 1;
+  const RiccatiResult r =
+      solve_care_with_g(f0, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(r.x(0, 0), 2039.9229, 5e-5);
+  EXPECT_NEAR(r.x(0, 1), 127.36921, 5e-6);
+  EXPECT_NEAR(r.x(1, 1), 9.0190395, 5e-8);
+  EXPECT_NEAR(r.x(2, 2), 1.0 + std::sqrt(2.0), 1e-13);
+  EXPECT_NEAR(r.x(0, 2), 0.0, 1e-12);
+}
+
+TEST(Care, RandomProblemsAreSolvedToRoundOff) {
+  for (int n : {2, 10, 50}) {
+    std::mt19937 rng(static_cast<unsigned>(n));
+    std::normal_distribution<double> normal;
+    // Spectral radius about 1 and three inputs: well-conditioned problems (a random 50-state system
+    // with two inputs is nearly uncontrollable, and its X is ill-determined in any solver).
+    Eigen::MatrixXd a(n, n), b(n, 3), c(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j)
+        a(i, j) = normal(rng) / std::sqrt(n), c(i, j) = normal(rng) / std::sqrt(n);
+      for (int j = 0; j < 3; ++j)
+        b(i, j) = normal(rng);
+    }
+    const Eigen::MatrixXd q = c.transpose() * c;
+    const RiccatiResult r = solve_care(a, b, q, Eigen::Matrix3d::Identity());
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const Eigen::MatrixXd g = b * b.transpose();
+    EXPECT_LT(care_residual(a, g, q, r.x), 1e-13) << n;
+    EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(a - g * r.x).eigenvalues().real().maxCoeff(),
+              0.0);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(r.x).eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+TEST(Care, ReportsMissingSolutionsAndBadInput) {
+  // An undamped oscillator that nothing can reach, with Q = 0: eigenvalues +-i stay on the axis.
+  const Eigen::Matrix2d osc = (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
+  const RiccatiResult r = solve_care(osc, Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero(),
+                                     Eigen::MatrixXd::Ones(1, 1));
+  EXPECT_EQ(r.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_NE(r.reason.find("imaginary axis"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.x.size(), 0);
+  // An unstable mode the input cannot reach.
+  const RiccatiResult u = solve_care(Eigen::Vector2d(1.0, -1.0).asDiagonal(), Eigen::Vector2d(0, 1),
+                                     Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Ones(1, 1));
+  EXPECT_EQ(u.status, RiccatiStatus::kNoStabilisingSolution) << u.reason;
+  EXPECT_EQ(solve_care(osc, Eigen::Vector2d(0, 1), Eigen::Matrix2d::Identity(),
+                       -Eigen::MatrixXd::Ones(1, 1))
+                .reason,
+            "R must be positive definite");
+  EXPECT_EQ(solve_care(osc, Eigen::Vector3d(0, 1, 0), Eigen::Matrix2d::Identity(),
+                       Eigen::MatrixXd::Ones(1, 1))
+                .status,
+            RiccatiStatus::kInvalidInput);
+}
+
+TEST(Dare, ScalarClosedForm) {
+  // b^2 x^2 - (a^2 r - r + q b^2) x - q r = 0, positive root.
+  for (double a : {0.5, 1.0, 1.8}) {
+    const double b = 0.6, q = 1.5, rr = 0.4;
+    const RiccatiResult r =
+        solve_dare(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                   Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, rr));
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const double p = a * a * rr - rr + q * b * b;
+    EXPECT_NEAR(r.x(0, 0), (p + std::sqrt(p * p + 4 * b * b * q * rr)) / (2 * b * b), 1e-12);
+    EXPECT_LT(r.closed_loop_abscissa, 1.0);
+  }
+}
+
+TEST(Dare, RandomProblemsAreSolvedToRoundOff) {
+  for (int n : {2, 10, 30}) {
+    std::mt19937 rng(static_cast<unsigned>(100 + n));
+    std::normal_distribution<double> normal;
+    Eigen::MatrixXd a(n, n), b(n, 2);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j)
+        a(i, j) = normal(rng) / std::sqrt(n);
+      b(i, 0) = normal(rng), b(i, 1) = normal(rng);
+    }
+    const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n), rr = Eigen::Matrix2d::Identity();
+    const RiccatiResult r = solve_dare(a, b, q, rr);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    EXPECT_LT(dare_residual(a, b, q, rr, r.x), 1e-13) << n;
+    EXPECT_LT(r.closed_loop_abscissa, 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace afc::design
