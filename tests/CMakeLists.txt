@@ -28,7 +28,7 @@ afc_add_test_suite(design_tests LABEL unit
   LIBS afc_design)
 
 afc_add_test_suite(integration_tests LABEL integration
-  SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp
+  SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp integration/solve_command_test.cpp
   LIBS afc_cli)
 target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

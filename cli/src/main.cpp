@@ -5,6 +5,7 @@
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
+#include "solve_command.hpp"
 
 namespace {
 
@@ -49,6 +50,22 @@ int main(int argc, char** argv) {
   simulate->add_option("params", params, "frozen parameter file (*.afc.json)")->required();
   simulate->add_option("--trace", trace, "also write the replay's trace as CSV");
 
+  std::string equation, problem;
+  CLI::App* solve = app.add_subcommand(
+      "solve",
+      "Solve one matrix equation and print the solution with its diagnostics as JSON.\n"
+      "  lyap   A^T X + X A + Q = 0          (needs A, Q)\n"
+      "  dlyap  A^T X A - X + Q = 0          (needs A, Q)\n"
+      "  care   A^T X + X A - X G X + Q = 0  (needs A, Q and B, R with G = B R^-1 B^T, or G)\n"
+      "  dare   A^T X A - X - A^T X B (R + B^T X B)^-1 B^T X A + Q = 0  (needs A, B, Q, R)\n"
+      "PROBLEM is a JSON object of matrices given as arrays of rows.\n"
+      "Example: afc solve care problem.json   with   {\"A\": [[0, 1], [-100, -20]], \"B\": [[0], "
+      "[1]],\n"
+      "         \"Q\": [[1, 0], [0, 1]], \"R\": [[1]]}\n"
+      "Exit code 0: solved; 1: no (stabilising) solution; 2: bad input.");
+  solve->add_option("equation", equation, "lyap, dlyap, care or dare")->required();
+  solve->add_option("problem", problem, "the problem file (JSON)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +77,8 @@ int main(int argc, char** argv) {
       return run_tune(config, out);
     if (*simulate)
       return run_simulate(params, trace);
+    if (*solve)
+      return afc::cli::run_solve(equation, problem, std::cout, std::cerr);
   } catch (const afc::io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return afc::cli::kExitBadInput;

@@ -1,0 +1,130 @@
+// afc solve: solutions as JSON, clean errors for bad problems (exit 2) and for equations with no
+// (stabilising) solution (exit 1).
+#include "solve_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace afc::cli {
+namespace {
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome solve(const std::string& kind, const std::string& problem) {
+  test::ScratchDir dir("solve");
+  const auto path = (dir.path() / "problem.json").string();
+  test::write_text(path, problem);
+  std::ostringstream out, err;
+  const int code = run_solve(kind, path, out, err);
+  std::string e = err.str();
+  const std::string prefix = "error: " + path + ": ";
+  if (e.rfind(prefix, 0) == 0)
+    e = e.substr(prefix.size());  // keep only "FIELD: reason"
+  return {code, out.str(), e};
+}
+
+Eigen::MatrixXd matrix_of(const nlohmann::json& rows) {
+  Eigen::MatrixXd m(rows.size(), rows[0].size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows[0].size(); ++j)
+      m(i, j) = rows[i][j].get<double>();
+  return m;
+}
+
+TEST(SolveCommand, SolvesEachEquation) {
+  const Outcome lyap = solve("lyap", R"({"A": [[0, 1], [-100, -20]], "Q": [[1, 0], [0, 1]]})");
+  ASSERT_EQ(lyap.code, 0) << lyap.err;
+  const nlohmann::json l = nlohmann::json::parse(lyap.out);
+  EXPECT_EQ(l["status"], "ok");
+  EXPECT_LT(
+      (matrix_of(l["X"]) - (Eigen::Matrix2d() << 2.625, 0.005, 0.005, 0.02525).finished()).norm(),
+      1e-14);
+  EXPECT_LT(l["relative_residual"].get<double>(), 1e-15);
+
+  const Outcome dlyap = solve("dlyap", R"({"A": [[0.5]], "Q": [[3]]})");
+  ASSERT_EQ(dlyap.code, 0) << dlyap.err;
+  EXPECT_NEAR(nlohmann::json::parse(dlyap.out)["X"][0][0].get<double>(), 4.0,
+              1e-15);  // 3 / (1 - 0.25)
+
+  const Outcome care =
+      solve("care",
+            R"({"A": [[0, 1], [-100, -20]], "B": [[0], [1]], "Q": [[1, 0], [0, 1]], "R": [[1]]})");
+  ASSERT_EQ(care.code, 0) << care.err;
+  EXPECT_NEAR(nlohmann::json::parse(care.out)["X"][0][0].get<double>(), 2.62353115, 5e-9);
+
+  const Outcome care_g =
+      solve("care", R"({"A": [[1]], "G": [[1]], "Q": [[3]]})");  // 2x - x^2 + 3 = 0
+  ASSERT_EQ(care_g.code, 0) << care_g.err;
+  EXPECT_NEAR(nlohmann::json::parse(care_g.out)["X"][0][0].get<double>(), 3.0, 1e-14);
+
+  const Outcome dare = solve("dare", R"({"A": [[1]], "B": [[1]], "Q": [[1]], "R": [[1]]})");
+  ASSERT_EQ(dare.code, 0) << dare.err;  // x^2 - x - 1 = 0: the golden ratio
+  EXPECT_NEAR(nlohmann::json::parse(dare.out)["X"][0][0].get<double>(), (1 + std::sqrt(5.0)) / 2,
+              1e-14);
+}
+
+TEST(SolveCommand, BadInputsAreReportedWithTheField) {
+  const struct {
+    const char* kind;
+    const char* problem;
+    const char* message;
+  } cases[] = {
+      {"lyap", R"({"A": [[0, 1]], "Q": [[1]]})", "A: must be square (got 1x2)"},
+      {"lyap", R"({"A": [[-1, 0], [0, -1]], "Q": [[1]]})", "Q: expected 2 rows, got 1"},
+      {"lyap", R"({"A": [[-1, 0], [0]], "Q": [[1, 0], [0, 1]]})",
+       "A[1]: expected 2 columns like row 0"},
+      {"lyap", R"({"A": [["NaN"]], "Q": [[1]]})", "A[0][0]: expected a number, got a string"},
+      {"lyap", R"({"A": [[-1]], "Q": [[1]], "B": [[1]]})", "B: unknown key"},
+      {"lyap", R"({"A": [[-1, 0], [0, -1]], "Q": [[1, 2], [0, 1]]})", "Q: must be symmetric"},
+      {"care", R"({"A": [[1]], "B": [[1]], "Q": [[1]], "R": [[-1]]})",
+       "R: must be positive definite"},
+      {"care", R"({"A": [[1]], "B": [[1, 2]], "Q": [[1]], "R": [[1]]})",
+       "R: expected 2 rows, got 1"},
+      {"dare", R"({"A": [[1]], "Q": [[1]], "R": [[1]]})", "B: missing"},
+      {"lyap", R"({"A": [[1]], )", "not valid JSON"},
+      {"eig", R"({})", "unknown equation 'eig'"},
+  };
+  for (const auto& c : cases) {
+    const Outcome o = solve(c.kind, c.problem);
+    EXPECT_EQ(o.code, 2) << c.problem;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << c.problem << " -> " << o.err;
+    EXPECT_TRUE(o.out.empty());
+  }
+}
+
+TEST(SolveCommand, NoSolutionIsAFailureWithTheReason) {
+  const Outcome saddle = solve("lyap", R"({"A": [[1, 0], [0, -1]], "Q": [[1, 0], [0, 1]]})");
+  EXPECT_EQ(saddle.code, 1);
+  EXPECT_NE(saddle.err.find("no solution: A has eigenvalues with lambda_i + lambda_j ~ 0"),
+            std::string::npos)
+      << saddle.err;
+  const Outcome unreachable = solve(
+      "care", R"({"A": [[0, 1], [-1, 0]], "B": [[0], [0]], "Q": [[0, 0], [0, 0]], "R": [[1]]})");
+  EXPECT_EQ(unreachable.code, 1);
+  EXPECT_NE(unreachable.err.find("no solution:"), std::string::npos) << unreachable.err;
+}
+
+TEST(SolveCommand, BinaryExitCodes) {
+  test::ScratchDir dir("solve-binary");
+  const auto path = (dir.path() / "p.json").string();
+  test::write_text(path, R"({"A": [[-2]], "Q": [[4]]})");
+  const test::CommandResult ok = test::run_afc("solve lyap '" + path + "'", dir);
+  EXPECT_EQ(ok.exit_code, 0);
+  EXPECT_NEAR(nlohmann::json::parse(ok.out)["X"][0][0].get<double>(), 1.0, 1e-15);
+  test::write_text(path, R"({"A": [[-2]]})");
+  const test::CommandResult bad = test::run_afc("solve lyap '" + path + "'", dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "error: " + path + ": Q: missing\n");
+}
+
+}  // namespace
+}  // namespace afc::cli
