@@ -1,0 +1,232 @@
+// afc's matrix-equation solvers against SLICOT (SB03MD for Lyapunov, SB02MD for CARE/DARE) in
+// the same run, on a generated suite. Prints, per problem, both relative residuals (computed by the
+// same formula) and the time ratio afc/SLICOT, then a summary line. docs/performance.md keeps the
+// table.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "afc/design/lyapunov.hpp"
+#include "afc/design/riccati.hpp"
+
+extern "C" {
+void sb03md_(const char* dico, const char* job, const char* fact, const char* trana, const int* n,
+             double* a, const int* lda, double* u, const int* ldu, double* c, const int* ldc,
+             double* scale, double* sep, double* ferr, double* wr, double* wi, int* iwork,
+             double* dwork, const int* ldwork, int* info, std::size_t, std::size_t, std::size_t,
+             std::size_t);
+void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
+             const char* sort, const int* n, double* a, const int* lda, double* g, const int* ldg,
+             double* q, const int* ldq, double* rcond, double* wr, double* wi, double* s,
+             const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
+             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
+             std::size_t, std::size_t);
+}
+
+namespace {
+
+using Eigen::MatrixXd;
+
+// SB03MD with JOB = 'X': A^T X + X A = scale C (continuous) or A^T X A - X = scale C (discrete).
+bool slicot_lyapunov(bool discrete, const MatrixXd& a, const MatrixXd& q, MatrixXd& x) {
+  const int n = static_cast<int>(a.rows());
+  MatrixXd aa = a, u(n, n);
+  x = -q;
+  double scale = 1.0, sep = 0.0, ferr = 0.0;
+  std::vector<double> wr(n), wi(n), work(static_cast<std::size_t>(2 * n * n + 8 * n));
+  std::vector<int> iwork(static_cast<std::size_t>(n * n + 1));
+  const int ldwork = static_cast<int>(work.size());
+  int info = 0;
+  sb03md_(discrete ? "D" : "C", "X", "N", "N", &n, aa.data(), &n, u.data(), &n, x.data(), &n,
+          &scale, &sep, &ferr, wr.data(), wi.data(), iwork.data(), work.data(), &ldwork, &info, 1,
+          1, 1, 1);
+  if (info != 0 && info != n + 1)
+    return false;
+  x /= scale;
+  return x.allFinite();
+}
+
+// SB02MD (Laub's Schur method, with scaling): X overwrites Q.
+bool slicot_riccati(bool discrete, const MatrixXd& a, const MatrixXd& g, const MatrixXd& q,
+                    MatrixXd& x) {
+  const int n = static_cast<int>(a.rows()), m = 2 * n;
+  MatrixXd aa = a, gg = g, s(m, m), u(m, m);
+  x = q;
+  double rcond = 0.0;
+  std::vector<double> wr(m), wi(m), work(static_cast<std::size_t>(16 * n + 16));
+  std::vector<int> iwork(m), bwork(m);
+  const int ldwork = static_cast<int>(work.size());
+  int info = 0;
+  sb02md_(discrete ? "D" : "C", "D", "U", "G", "S", &n, aa.data(), &n, gg.data(), &n, x.data(), &n,
+          &rcond, wr.data(), wi.data(), s.data(), &m, u.data(), &m, iwork.data(), work.data(),
+          &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1);
+  if (info != 0)
+    return false;
+  x = 0.5 * (x + x.transpose());
+  return x.allFinite();
+}
+
+double seconds_per_call(const std::function<void()>& f) {
+  using clock = std::chrono::steady_clock;
+  int calls = 0;
+  const auto start = clock::now();
+  double elapsed = 0.0;
+  do {
+    f();
+    ++calls;
+    elapsed = std::chrono::duration<double>(clock::now() - start).count();
+  } while (elapsed < 0.05 && calls < 100000);
+  return elapsed / calls;
+}
+
+MatrixXd random_matrix(int rows, int cols, std::mt19937& rng, double scale = 1.0) {
+  std::normal_distribution<double> normal;
+  MatrixXd m(rows, cols);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      m(i, j) = scale * normal(rng);
+  return m;
+}
+
+MatrixXd shifted_stable(int n, std::mt19937& rng, double margin) {
+  MatrixXd a = random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+  const double abscissa = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues().real().maxCoeff();
+  return a - (abscissa + margin) * MatrixXd::Identity(n, n);
+}
+
+struct Row {
+  std::string name;
+  bool afc_ok, slicot_ok;
+  double afc_residual, slicot_residual, ratio;
+};
+
+std::vector<Row> rows;
+
+void record(const std::string& name, bool afc_ok, double afc_res, bool sl_ok, double sl_res,
+            double t_afc, double t_sl) {
+  rows.push_back({name, afc_ok, sl_ok, afc_res, sl_res, t_afc / t_sl});
+  char ours[32] = "error", theirs[32] = "error";
+  if (afc_ok)
+    std::snprintf(ours, sizeof ours, "%.2e", afc_res);
+  if (sl_ok)
+    std::snprintf(theirs, sizeof theirs, "%.2e", sl_res);
+  std::printf("%-34s %12s %12s %9.2f\n", name.c_str(), ours, theirs, t_afc / t_sl);
+}
+
+void lyapunov_case(const std::string& name, bool discrete, const MatrixXd& a, const MatrixXd& q) {
+  afc::design::LyapunovResult ours;
+  const double t_afc = seconds_per_call([&] {
+    ours = discrete ? afc::design::solve_discrete_lyapunov(a, q)
+                    : afc::design::solve_continuous_lyapunov(a, q);
+  });
+  MatrixXd theirs;
+  bool sl_ok = false;
+  const double t_sl = seconds_per_call([&] { sl_ok = slicot_lyapunov(discrete, a, q, theirs); });
+  auto residual = [&](const MatrixXd& x) {
+    return discrete ? afc::design::discrete_lyapunov_residual(a, q, x)
+                    : afc::design::continuous_lyapunov_residual(a, q, x);
+  };
+  record(name, ours.ok(), ours.ok() ? residual(ours.x) : 0.0, sl_ok, sl_ok ? residual(theirs) : 0.0,
+         t_afc, t_sl);
+}
+
+void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
+  const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
+  const MatrixXd g = b * b.transpose();
+  afc::design::RiccatiResult ours;
+  const double t_afc = seconds_per_call([&] { ours = afc::design::solve_care(a, b, q, r); });
+  MatrixXd theirs;
+  bool sl_ok = false;
+  const double t_sl = seconds_per_call([&] { sl_ok = slicot_riccati(false, a, g, q, theirs); });
+  record(name, ours.ok(), ours.ok() ? afc::design::care_residual(a, g, q, ours.x) : 0.0, sl_ok,
+         sl_ok ? afc::design::care_residual(a, g, q, theirs) : 0.0, t_afc, t_sl);
+}
+
+void dare_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
+  const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
+  afc::design::RiccatiResult ours;
+  const double t_afc = seconds_per_call([&] { ours = afc::design::solve_dare(a, b, q, r); });
+  MatrixXd theirs;
+  bool sl_ok = false;
+  const double t_sl =
+      seconds_per_call([&] { sl_ok = slicot_riccati(true, a, b * b.transpose(), q, theirs); });
+  record(name, ours.ok(), ours.ok() ? afc::design::dare_residual(a, b, q, r, ours.x) : 0.0, sl_ok,
+         sl_ok ? afc::design::dare_residual(a, b, q, r, theirs) : 0.0, t_afc, t_sl);
+}
+
+}  // namespace
+
+int main() {
+  std::printf("%-34s %12s %12s %9s\n", "problem", "afc resid", "SLICOT resid", "t afc/SL");
+  std::mt19937 rng(2026);
+  for (int n : {2, 5, 10, 20, 50, 100, 200}) {
+    const MatrixXd q = MatrixXd::Identity(n, n);
+    lyapunov_case("lyap random n=" + std::to_string(n), false, shifted_stable(n, rng, 0.5), q);
+  }
+  for (int n : {10, 50}) {
+    // Ill-conditioned: eigenvalues clustered near the axis, strongly non-normal.
+    MatrixXd a = -0.05 * MatrixXd::Identity(n, n) +
+                 MatrixXd(random_matrix(n, n, rng, 0.2).triangularView<Eigen::StrictlyUpper>());
+    lyapunov_case("lyap non-normal n=" + std::to_string(n), false, a, MatrixXd::Identity(n, n));
+    // Badly scaled: D A D^{-1} with D spanning 8 decades.
+    Eigen::VectorXd d(n);
+    for (int i = 0; i < n; ++i)
+      d[i] = std::pow(10.0, 8.0 * i / (n - 1));
+    const MatrixXd scaled =
+        d.asDiagonal() * shifted_stable(n, rng, 0.5) * d.cwiseInverse().asDiagonal();
+    lyapunov_case("lyap badly scaled n=" + std::to_string(n), false, scaled,
+                  MatrixXd::Identity(n, n));
+  }
+  for (int n : {2, 10, 50, 100}) {
+    MatrixXd a = random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+    const double radius =
+        Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues().cwiseAbs().maxCoeff();
+    lyapunov_case("dlyap random n=" + std::to_string(n), true, a * (0.95 / radius),
+                  MatrixXd::Identity(n, n));
+  }
+  for (int n : {2, 10, 50, 100}) {
+    const MatrixXd c = random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+    care_case("care random n=" + std::to_string(n), random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
+              random_matrix(n, 3, rng), c.transpose() * c);
+  }
+  // Laub 1979 example 1: X = [2 1; 1 2].
+  care_case("care double integrator", (MatrixXd(2, 2) << 0, 1, 0, 0).finished(),
+            (MatrixXd(2, 1) << 0, 1).finished(), (MatrixXd(2, 2) << 1, 0, 0, 2).finished());
+  // Nearly unstabilisable: the unstable mode is reached through eps only.
+  for (double eps : {1e-2, 1e-4, 1e-6}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "care nearly unstabilisable %.0e", eps);
+    care_case(name, (MatrixXd(2, 2) << 1, 0, 0, -1).finished(),
+              (MatrixXd(2, 1) << eps, 1).finished(), MatrixXd::Identity(2, 2));
+  }
+  for (int n : {2, 10, 50}) {
+    dare_case("dare random n=" + std::to_string(n), random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
+              random_matrix(n, 2, rng), MatrixXd::Identity(n, n));
+  }
+
+  int compared = 0, within = 0, clean = 0;
+  std::vector<double> ratios;
+  for (const Row& r : rows) {
+    if (r.slicot_ok) {
+      ++compared;
+      if (r.afc_ok && r.afc_residual <= 10.0 * std::max(r.slicot_residual, 1e-16))
+        ++within;
+    }
+    if (r.afc_ok || !r.slicot_ok)
+      ++clean;
+    ratios.push_back(r.ratio);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf(
+      "summary: afc residual within 10x of SLICOT on %d of %d problems SLICOT solved; median time "
+      "ratio "
+      "afc/SLICOT %.2f\n",
+      within, compared, ratios[ratios.size() / 2]);
+  return 0;
+}
