@@ -1,6 +1,7 @@
 # afc::design — offline engineering: matrix-equation solvers, plants, simulator, metrics.
 add_library(afc_design STATIC
   src/gp_robust_fnn_design.cpp
+  src/hinf_norm.cpp
   src/inverted_pendulum.cpp
   src/lyapunov.cpp
   src/placement.cpp
