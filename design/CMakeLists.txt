@@ -1,11 +1,16 @@
 # afc::design — offline engineering: matrix-equation solvers, plants, simulator, metrics.
 add_library(afc_design STATIC
+  src/coupled_pendulums.cpp
+  src/flexible_joint.cpp
   src/gp_robust_fnn_design.cpp
+  src/gyroscope.cpp
   src/hinf_norm.cpp
   src/inverted_pendulum.cpp
   src/lyapunov.cpp
   src/placement.cpp
+  src/plant.cpp
   src/real_schur.cpp
+  src/robots.cpp
   src/riccati.cpp
   src/scenario.cpp)
 add_library(afc::design ALIAS afc_design)

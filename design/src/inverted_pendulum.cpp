@@ -6,7 +6,8 @@
 
 namespace afc::design {
 
-InvertedPendulum::InvertedPendulum(const InvertedPendulumParams& params) : params_(params) {
+InvertedPendulum::InvertedPendulum(const InvertedPendulumParams& params)
+    : SisoCompanionPlant(2), params_(params) {
   const auto check = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument(std::string(name) + ": must be finite and > 0");
@@ -25,7 +26,7 @@ double InvertedPendulum::denominator(double angle) const {
          (4.0 / 3.0) * params_.half_length * total;
 }
 
-double InvertedPendulum::drift(const double* x) const {
+double InvertedPendulum::f(const double* x) const {
   const double s = std::sin(x[0]), c = std::cos(x[0]);
   const double total = params_.cart_mass + params_.pole_mass;
   return (params_.pole_mass * params_.half_length * x[1] * x[1] * s * c -
@@ -33,7 +34,7 @@ double InvertedPendulum::drift(const double* x) const {
          denominator(x[0]);
 }
 
-double InvertedPendulum::input_gain(const double* x) const {
+double InvertedPendulum::g(const double* x) const {
   return -std::cos(x[0]) / denominator(x[0]);
 }
 

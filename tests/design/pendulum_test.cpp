@@ -14,31 +14,35 @@ TEST(InvertedPendulum, Seed000SanityValues) {
   const double zero[] = {0.0, 0.0};
   const double x02[] = {0.2, 0.2};
   const double tilted[] = {M_PI / 30.0, 0.0};
-  EXPECT_EQ(ex2.drift(zero), 0.0);
-  EXPECT_NEAR(ex2.input_gain(zero), 1.463415, 5e-7);
-  EXPECT_NEAR(ex3.input_gain(zero), 1.0 / 41.0, 1e-15);
-  EXPECT_NEAR(ex2.drift(x02), 3.124536, 5e-7);
-  EXPECT_NEAR(ex3.drift(x02), 0.520283, 5e-7);
-  EXPECT_NEAR(ex2.input_gain(x02), 1.430114, 5e-7);
-  EXPECT_NEAR(ex3.input_gain(x02), 0.023835, 5e-7);
-  EXPECT_NEAR(ex2.drift(tilted), 1.647683, 5e-7);
-  EXPECT_NEAR(ex3.drift(tilted), 0.274614, 5e-7);
+  EXPECT_EQ(ex2.f(zero), 0.0);
+  EXPECT_NEAR(ex2.g(zero), 1.463415, 5e-7);
+  EXPECT_NEAR(ex3.g(zero), 1.0 / 41.0, 1e-15);
+  EXPECT_NEAR(ex2.f(x02), 3.124536, 5e-7);
+  EXPECT_NEAR(ex3.f(x02), 0.520283, 5e-7);
+  EXPECT_NEAR(ex2.g(x02), 1.430114, 5e-7);
+  EXPECT_NEAR(ex3.g(x02), 0.023835, 5e-7);
+  EXPECT_NEAR(ex2.f(tilted), 1.647683, 5e-7);
+  EXPECT_NEAR(ex3.f(tilted), 0.274614, 5e-7);
   // a_1 = dF/dx1 at 0 by central differences: 15.775610 and 107.8/41.
   const double h = 1e-6, plus[] = {h, 0.0}, minus[] = {-h, 0.0};
-  EXPECT_NEAR((ex2.drift(plus) - ex2.drift(minus)) / (2 * h), 15.775610, 1e-5);
-  EXPECT_NEAR((ex3.drift(plus) - ex3.drift(minus)) / (2 * h), 107.8 / 41.0, 1e-6);
+  EXPECT_NEAR((ex2.f(plus) - ex2.f(minus)) / (2 * h), 15.775610, 1e-5);
+  EXPECT_NEAR((ex3.f(plus) - ex3.f(minus)) / (2 * h), 107.8 / 41.0, 1e-6);
   // Static balancing u at x1 = pi/30: f + g u = 0  =>  u = -(M + m) g tan x1.
-  EXPECT_NEAR(-ex2.drift(tilted) / ex2.input_gain(tilted), -1.133024, 5e-7);
-  EXPECT_NEAR(-ex3.drift(tilted) / ex3.input_gain(tilted), -11.330237, 5e-7);
+  EXPECT_NEAR(-ex2.f(tilted) / ex2.g(tilted), -1.133024, 5e-7);
+  EXPECT_NEAR(-ex3.f(tilted) / ex3.g(tilted), -11.330237, 5e-7);
 }
 
 TEST(InvertedPendulum, CompanionFormDerivative) {
   const InvertedPendulum p({1.0, 0.1, 0.5, 9.8});
   const double x[] = {0.2, 0.2};
   double dx[2];
-  p.derivative(0.0, x, 1.5, 0.3, dx);
+  const double u = 1.5, d = 0.3;
+  PlantInput in;
+  in.u = &u;
+  in.d = &d;
+  p.derivative(x, in, dx);
   EXPECT_EQ(dx[0], 0.2);
-  EXPECT_NEAR(dx[1], p.drift(x) + p.input_gain(x) * 1.5 + 0.3, 1e-15);
+  EXPECT_NEAR(dx[1], p.f(x) + p.g(x) * 1.5 + 0.3, 1e-15);
   EXPECT_THROW(InvertedPendulum({0.0, 0.1, 0.5, 9.8}), std::invalid_argument);
 }
 

@@ -11,19 +11,19 @@ namespace afc::design {
 namespace {
 
 // x1'' = -x1 + u: an oscillator in companion form.
-class Oscillator final : public CompanionPlant {
+class Oscillator final : public SisoCompanionPlant {
  public:
-  int state_dimension() const override { return 2; }
-  double drift(const double* x) const override { return -x[0]; }
-  double input_gain(const double*) const override { return 1.0; }
+  Oscillator() : SisoCompanionPlant(2) {}
+  double f(const double* x) const override { return -x[0]; }
+  double g(const double*) const override { return 1.0; }
 };
 
 // x1'' = u.
-class DoubleIntegrator final : public CompanionPlant {
+class DoubleIntegrator final : public SisoCompanionPlant {
  public:
-  int state_dimension() const override { return 2; }
-  double drift(const double*) const override { return 0.0; }
-  double input_gain(const double*) const override { return 1.0; }
+  DoubleIntegrator() : SisoCompanionPlant(2) {}
+  double f(const double*) const override { return 0.0; }
+  double g(const double*) const override { return 1.0; }
 };
 
 // Holds u = 1 until 0.5 s, then -1: checks the zero-order hold at the sample instants.

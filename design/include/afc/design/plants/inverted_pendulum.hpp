@@ -16,15 +16,15 @@ struct InvertedPendulumParams {
 ///   x_2' = (m l x_2^2 sin x_1 cos x_1 - (M + m) g sin x_1 - u cos x_1)
 ///          / (m l cos^2 x_1 - (4/3) l (M + m)) + d.
 /// The denominator is < 0 for every x_1 (since m cos^2 <= m < (4/3)(M + m)), so the model is
-/// defined everywhere; g(x) > 0 for |x_1| < pi/2.
-class InvertedPendulum final : public CompanionPlant {
+/// defined everywhere; g(x) > 0 for |x_1| < pi/2. Multiplied through by -1/(M + m) this is the form
+/// seed 002 writes (eq. (39)), so the same model serves both seeds.
+class InvertedPendulum final : public SisoCompanionPlant {
  public:
   /// Throws std::invalid_argument unless all parameters are finite and > 0.
   explicit InvertedPendulum(const InvertedPendulumParams& params);
 
-  int state_dimension() const override { return 2; }
-  double drift(const double* x) const override;
-  double input_gain(const double* x) const override;
+  double f(const double* x) const override;
+  double g(const double* x) const override;
   const InvertedPendulumParams& params() const { return params_; }
 
  private:

@@ -29,7 +29,8 @@ struct SimulationOptions {
 /// Controller requirements: `double step(const double* x, const double* r) noexcept`,
 /// `std::uint32_t faults() const`, `Eigen::Index parameter_block_count() const` and
 /// `double consequent_norm(Eigen::Index k) const`.
-/// Precondition: scenario.validate(plant.state_dimension()) is empty.
+/// Preconditions: scenario.validate(plant.state_dimension()) is empty; the plant has one input,
+/// one disturbance channel and no state delays (MIMO and delayed plants: see the issue tracker).
 template <typename Controller>
 SimulationResult simulate(const Plant& plant, Controller& controller, const Scenario& scenario,
                           const SimulationOptions& options = {}) {
@@ -57,7 +58,12 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
   Eigen::VectorXd reference(n + 1);
   Rk4Workspace workspace(n);
   auto rhs = [&](double t, const Eigen::VectorXd& state, double u, Eigen::VectorXd& out) {
-    plant.derivative(t, state.data(), u, scenario.disturbance.value(t), out.data());
+    const double d = scenario.disturbance.value(t);
+    PlantInput in;
+    in.t = t;
+    in.u = &u;
+    in.d = &d;
+    plant.derivative(state.data(), in, out.data());
   };
 
   for (long k = 0; k < samples; ++k) {
