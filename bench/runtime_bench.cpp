@@ -45,8 +45,8 @@ void BM_PendulumClosedLoop(benchmark::State& state) {
   afc::design::Scenario s;
   s.duration = 1.0;
   s.initial_state = Eigen::Vector2d(M_PI / 30, 0.0);
-  s.reference = {afc::design::Signal::Shape::kSine, M_PI / 30, 1.0, 0.0, 0.0};
-  s.disturbance = {afc::design::Signal::Shape::kSine, 0.3, 10.0, 0.0, 0.0};
+  s.references = {{afc::design::Signal::Shape::kSine, M_PI / 30, 1.0, 0.0, 0.0}};
+  s.disturbances = {{afc::design::Signal::Shape::kSine, 0.3, 10.0, 0.0, 0.0}};
   for (auto _ : state) {
     afc::runtime::GpRobustFnnController<double> controller(design.params);
     benchmark::DoNotOptimize(afc::design::simulate(plant, controller, s).metrics.ise);

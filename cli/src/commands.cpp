@@ -170,7 +170,7 @@ Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   const auto plant = read_plant(scenario.at("plant"));
   design::Scenario s = read_scenario(scenario.at("simulation"));
   s.sample_time = replay.frozen.controller.sample_time;
-  const std::string why = s.validate(plant->state_dimension());
+  const std::string why = s.validate(*plant);
   if (!why.empty())
     scenario.at("simulation").fail(why);
   if (plant->state_dimension() != replay.frozen.controller.order) {

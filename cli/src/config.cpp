@@ -1,6 +1,8 @@
 #include "config.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/io/atomic_file.hpp"
@@ -13,12 +15,13 @@ namespace {
 using io::JsonField;
 
 design::Signal read_signal(const JsonField& f) {
-  f.require_only({"shape", "amplitude", "angular_frequency", "phase", "offset"});
+  f.require_only({"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold"});
   design::Signal s;
-  static const design::Signal::Shape kShapes[] = {design::Signal::Shape::kConstant,
-                                                  design::Signal::Shape::kSine,
-                                                  design::Signal::Shape::kSquare};
-  s.shape = kShapes[f.at("shape").choice({"constant", "sine", "square"})];
+  static const design::Signal::Shape kShapes[] = {
+      design::Signal::Shape::kConstant, design::Signal::Shape::kSine,
+      design::Signal::Shape::kSquare, design::Signal::Shape::kUniform,
+      design::Signal::Shape::kGaussian};
+  s.shape = kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian"})];
   if (auto v = f.find("amplitude"))
     s.amplitude = v->number();
   if (auto v = f.find("angular_frequency"))
@@ -27,16 +30,43 @@ design::Signal read_signal(const JsonField& f) {
     s.phase = v->number();
   if (auto v = f.find("offset"))
     s.offset = v->number();
+  if (auto v = f.find("seed")) {
+    const long seed = v->integer();
+    if (seed < 0)
+      v->fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (auto v = f.find("hold"))
+    s.hold = v->positive();
   return s;
 }
 
 nlohmann::json signal_to_json(const design::Signal& s) {
-  static const char* kNames[] = {"constant", "sine", "square"};
-  return {{"shape", kNames[static_cast<int>(s.shape)]},
-          {"amplitude", s.amplitude},
-          {"angular_frequency", s.angular_frequency},
-          {"phase", s.phase},
-          {"offset", s.offset}};
+  static const char* kNames[] = {"constant", "sine", "square", "uniform", "gaussian"};
+  nlohmann::json j = {{"shape", kNames[static_cast<int>(s.shape)]},
+                      {"amplitude", s.amplitude},
+                      {"angular_frequency", s.angular_frequency},
+                      {"phase", s.phase},
+                      {"offset", s.offset}};
+  if (s.shape == design::Signal::Shape::kUniform || s.shape == design::Signal::Shape::kGaussian) {
+    j["seed"] = s.seed;
+    j["hold"] = s.hold;
+  }
+  return j;
+}
+
+// A single signal under `single`, or a list under `list` (not both); empty when neither is given.
+std::vector<design::Signal> read_signals(const JsonField& f, const char* single, const char* list) {
+  std::vector<design::Signal> out;
+  if (f.has(single) && f.has(list))
+    f.at(list).fail(std::string("give either ") + single + " or " + list);
+  if (auto one = f.find(single))
+    out.push_back(read_signal(*one));
+  if (auto many = f.find(list)) {
+    for (std::size_t i = 0; i < many->size(); ++i)
+      out.push_back(read_signal(many->element(i)));
+  }
+  return out;
 }
 
 design::MembershipGrid read_grid(const JsonField& f) {
@@ -201,18 +231,22 @@ nlohmann::json plant_to_json(const JsonField& plant) {
 }
 
 design::Scenario read_scenario(const JsonField& f) {
-  f.require_only({"duration", "plant_step", "initial_state", "reference", "disturbance",
-                  "transient", "divergence_bound"});
+  f.require_only({"duration", "plant_step", "initial_state", "reference", "references",
+                  "disturbance", "disturbances", "transient", "divergence_bound"});
   design::Scenario s;
   s.duration = f.at("duration").positive();
   s.plant_step = f.at("plant_step").positive();
   s.initial_state = f.at("initial_state").vector();
-  s.reference = read_signal(f.at("reference"));
-  if (s.reference.shape == design::Signal::Shape::kSquare) {
-    f.at("reference").at("shape").fail("a reference must be differentiable (constant or sine)");
+  s.references = read_signals(f, "reference", "references");
+  if (s.references.empty())
+    f.at("reference").fail("missing");
+  for (std::size_t i = 0; i < s.references.size(); ++i) {
+    if (!s.references[i].differentiable()) {
+      (f.has("reference") ? f.at("reference") : f.at("references").element(i))
+          .fail("a reference must be differentiable (constant or sine)");
+    }
   }
-  if (auto d = f.find("disturbance"))
-    s.disturbance = read_signal(*d);
+  s.disturbances = read_signals(f, "disturbance", "disturbances");
   if (auto t = f.find("transient"))
     s.transient = t->number_at_least(0.0);
   if (auto b = f.find("divergence_bound"))
@@ -221,11 +255,16 @@ design::Scenario read_scenario(const JsonField& f) {
 }
 
 nlohmann::json scenario_to_json(const design::Scenario& s) {
+  nlohmann::json references = nlohmann::json::array(), disturbances = nlohmann::json::array();
+  for (const auto& r : s.references)
+    references.push_back(signal_to_json(r));
+  for (const auto& d : s.disturbances)
+    disturbances.push_back(signal_to_json(d));
   return {{"duration", s.duration},
           {"plant_step", s.plant_step},
           {"initial_state", io::to_json_array(s.initial_state)},
-          {"reference", signal_to_json(s.reference)},
-          {"disturbance", signal_to_json(s.disturbance)},
+          {"references", references},
+          {"disturbances", disturbances},
           {"transient", s.transient},
           {"divergence_bound", s.divergence_bound}};
 }
@@ -270,7 +309,7 @@ TuneConfig load_tune_config(const std::string& path) {
   problem.scenario = read_scenario(root.at("scenario"));
   problem.spec = read_controller(root.at("controller"), order);
   problem.scenario.sample_time = problem.spec.base.sample_time;
-  const std::string why = problem.scenario.validate(order);
+  const std::string why = problem.scenario.validate(*problem.plant);
   if (!why.empty()) {
     const auto colon = why.find(':');
     const std::string field = why.substr(0, colon);

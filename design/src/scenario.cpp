@@ -6,7 +6,8 @@
 
 namespace afc::design {
 
-std::string Scenario::validate(int state_dimension) const {
+std::string Scenario::validate(const Plant& plant) const {
+  const int state_dimension = plant.state_dimension();
   if (!(duration > 0.0) || !std::isfinite(duration))
     return "duration: must be > 0";
   if (!(plant_step > 0.0) || !std::isfinite(plant_step))
@@ -28,6 +29,25 @@ std::string Scenario::validate(int state_dimension) const {
     return "transient: must be >= 0";
   if (!(divergence_bound > 0.0))
     return "divergence_bound: must be > 0";
+  const auto* companion = dynamic_cast<const CompanionPlant*>(&plant);
+  const std::size_t outputs = companion ? static_cast<std::size_t>(companion->output_count()) : 1u;
+  if (references.size() != outputs) {
+    return "references: expected " + std::to_string(outputs) + " (one per output), got " +
+           std::to_string(references.size());
+  }
+  for (const Signal& r : references) {
+    if (!r.differentiable())
+      return "references: a reference must be differentiable (constant or sine)";
+  }
+  if (!disturbances.empty() &&
+      disturbances.size() != static_cast<std::size_t>(plant.disturbance_dimension())) {
+    return "disturbances: expected " + std::to_string(plant.disturbance_dimension()) +
+           " (one per channel), got " + std::to_string(disturbances.size());
+  }
+  for (double delay : plant.delays()) {
+    if (!(delay >= plant_step))
+      return "plant_step: must not exceed the plant's smallest delay";
+  }
   return {};
 }
 

@@ -89,7 +89,7 @@ TuningOutcome tune(const TuningProblem& problem) {
     throw std::invalid_argument("plant: missing");
   design::Scenario scenario = problem.scenario;
   scenario.sample_time = problem.spec.base.sample_time;
-  const std::string why = scenario.validate(problem.plant->state_dimension());
+  const std::string why = scenario.validate(*problem.plant);
   if (!why.empty())
     throw std::invalid_argument("scenario." + why);
   if (problem.spec.base.order != problem.plant->state_dimension()) {

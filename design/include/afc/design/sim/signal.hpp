@@ -2,23 +2,33 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 namespace afc::design {
 
-/// offset + amplitude * shape(omega t + phase), with shape sine or square (+1 where
-/// sin(omega t + phase) >= 0, else -1: "positive first", specs A.11 item 12).
+/// A deterministic function of time:
+///   kConstant:  offset
+///   kSine:      offset + amplitude sin(omega t + phase)
+///   kSquare:    offset + amplitude sq(omega t + phase), sq = +1 where sin >= 0 else -1
+///               ("positive first", specs A.11 item 12)
+///   kUniform:   offset + amplitude * U[-1, 1], a fresh draw held for `hold` seconds
+///   kGaussian:  offset + amplitude * N(0, 1) (amplitude = standard deviation), held likewise
+/// The random shapes are counter-based: the value on [k hold, (k+1) hold) is a hash of (seed, k),
+/// so it is a pure function of t: any evaluation order, RK4 stage or thread gives the same signal.
 struct Signal {
-  enum class Shape { kConstant, kSine, kSquare };
+  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian };
   Shape shape = Shape::kConstant;
   double amplitude = 0.0;
   double angular_frequency = 1.0;  ///< omega [rad/s]
   double phase = 0.0;              ///< [rad]
   double offset = 0.0;
+  std::uint64_t seed = 1;  ///< random shapes
+  double hold = 1e-3;      ///< random shapes: how long each draw is held [s]
 
   double value(double t) const { return derivative(t, 0); }
 
-  /// d^k/dt^k of the signal. The square wave's derivatives are taken as 0 (piecewise constant),
-  /// so it should not be used as a reference that must be differentiated.
+  /// d^k/dt^k of the signal. Square waves and the random shapes are piecewise constant: their
+  /// derivatives are taken as 0, so they should not be used as references that are differentiated.
   double derivative(double t, int order) const {
     const double arg = angular_frequency * t + phase;
     switch (shape) {
@@ -26,6 +36,10 @@ struct Signal {
         return order == 0 ? offset : 0.0;
       case Shape::kSquare:
         return order == 0 ? offset + (std::sin(arg) >= 0.0 ? amplitude : -amplitude) : 0.0;
+      case Shape::kUniform:
+        return order == 0 ? offset + amplitude * (2.0 * unit(draw_index(t), 0) - 1.0) : 0.0;
+      case Shape::kGaussian:
+        return order == 0 ? offset + amplitude * gaussian(draw_index(t)) : 0.0;
       case Shape::kSine: {
         // d^k/dt^k sin(arg) = omega^k sin(arg + k pi/2)
         const double scale = amplitude * std::pow(angular_frequency, order);
@@ -48,6 +62,28 @@ struct Signal {
       }
     }
     return 0.0;
+  }
+
+  /// True for shapes whose derivatives are meaningful (a reference must be one of these).
+  bool differentiable() const { return shape == Shape::kConstant || shape == Shape::kSine; }
+
+ private:
+  std::uint64_t draw_index(double t) const {
+    const double k = std::floor(t / hold + 1e-9);
+    return k > 0.0 ? static_cast<std::uint64_t>(k) : 0u;
+  }
+  // splitmix64 of (seed, index, stream): a well-mixed 64-bit hash, mapped to (0, 1).
+  double unit(std::uint64_t index, std::uint64_t stream) const {
+    std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + index * 0xBF58476D1CE4E5B9ull +
+                      stream * 0x94D049BB133111EBull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
+  }
+  double gaussian(std::uint64_t index) const {  // Box-Muller
+    const double u1 = unit(index, 1), u2 = unit(index, 2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   }
 };
 

@@ -219,6 +219,9 @@ class GpRobustFnnController {
     return u;
   }
 
+  /// The same step in the array form every controller offers: u[0] = step(x, reference).
+  void step(const Scalar* x, const Scalar* reference, Scalar* u) noexcept { u[0] = step(x, reference); }
+
   const GpRobustFnnParams& params() const { return params_; }
   std::uint32_t faults() const { return faults_; }
   const Matrix& consequents() const { return theta_; }
