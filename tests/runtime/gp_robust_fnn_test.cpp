@@ -190,3 +190,54 @@ TEST(GpRobustFnn, ValidationNamesTheParameter) {
 
 }  // namespace
 }  // namespace afc::runtime
+
+#include "afc/runtime/schemes/feedback_linearisation.hpp"
+#include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
+
+namespace afc::runtime {
+namespace {
+
+struct DiagonalModel {
+  void drift(const double* x, double* f) const { f[0] = -x[0], f[1] = -x[2]; }
+  void input_gain(const double*, double* g) const { g[0] = 2, g[1] = 0.5, g[2] = 0.1, g[3] = 1; }
+};
+
+TEST(OtherSchemes, StepDoesNotAllocate) {
+  MimoRegularisedFuzzyParams p;
+  p.outputs = 2;
+  const InputPartition mf{{-1.25, 0.0, 1.25}, {0.6, 0.6, 0.6}};
+  p.partitions = {mf, mf, mf, mf};
+  p.lambda = Eigen::Vector2d(25, 25);
+  p.k0 = Eigen::Vector2d(15, 15);
+  p.theta_f0 = Eigen::MatrixXd::Zero(81, 2);
+  p.theta_g0 = Eigen::MatrixXd::Zero(81, 4);
+  p.theta_g0.col(0).setOnes();
+  p.theta_g0.col(3).setOnes();
+  p.epsbar_f = Eigen::Vector2d(0.2, 0.2);
+  p.epsbar_g = 0.2 * Eigen::Matrix2d::Ones();
+  p.input_bound = 150.0;
+  MimoRegularisedFuzzyController<double> mimo(p);
+  FeedbackLinearisation<DiagonalModel> baseline(DiagonalModel{}, Eigen::Vector2d(25, 25),
+                                                Eigen::Vector2d(15, 15));
+  double x[4] = {0.5, 0.0, 0.25, 0.0};
+  const double r[6] = {0.0, 1.0, 0.0, 0.0, 1.0, 0.0};
+  double u[2];
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100000; ++i) {
+    x[0] = 0.5 * std::cos(1e-3 * i);
+    mimo.step(x, r, u);
+    baseline.step(x, r, u);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(mimo.faults(), 0u);
+  // Non-finite measurements hold the previous inputs.
+  mimo.step(x, r, u);
+  const double previous = u[0];
+  x[1] = NAN;
+  mimo.step(x, r, u);
+  EXPECT_TRUE(mimo.faults() & kFaultNonFiniteInput);
+  EXPECT_EQ(u[0], previous);
+}
+
+}  // namespace
+}  // namespace afc::runtime

@@ -11,7 +11,9 @@
 #include "afc/runtime/membership/shapes.hpp"
 #include "afc/runtime/robust/variable_structure.hpp"
 #include "afc/runtime/rules/grid_basis.hpp"
+#include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
+#include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
 
 template class afc::runtime::GpRobustFnnController<double>;
 template class afc::runtime::GpRobustFnnController<float>;

@@ -60,6 +60,9 @@ class RegularisedRightInverse {
     return true;
   }
 
+  /// y = (eps_0 I + G G^T)^{-1} v of the last successful apply() (seed 004's u_0).
+  const Vector& last_solution() const { return y_; }
+
  private:
   double epsilon_;
   Matrix gram_;

@@ -220,7 +220,9 @@ class GpRobustFnnController {
   }
 
   /// The same step in the array form every controller offers: u[0] = step(x, reference).
-  void step(const Scalar* x, const Scalar* reference, Scalar* u) noexcept { u[0] = step(x, reference); }
+  void step(const Scalar* x, const Scalar* reference, Scalar* u) noexcept {
+    u[0] = step(x, reference);
+  }
 
   const GpRobustFnnParams& params() const { return params_; }
   std::uint32_t faults() const { return faults_; }

@@ -1,0 +1,110 @@
+// Seed 004's two-link arm in closed loop: the known-model law against its closed form, and the
+// adaptive scheme (regularised inverse, delta term, tanh bound) on the paper's scenario.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "afc/design/plants/robots.hpp"
+#include "afc/design/sim/simulator.hpp"
+#include "afc/runtime/schemes/feedback_linearisation.hpp"
+#include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
+
+namespace afc::design {
+namespace {
+
+// The plant's own F and G as the "known model".
+struct ArmModel {
+  const PlanarArm* arm;
+  void drift(const double* x, double* f) const { arm->drift(0.0, x, f); }
+  void input_gain(const double* x, double* g) const { arm->input_gain(0.0, x, g); }
+};
+
+Scenario paper_scenario(double duration, double step) {
+  Scenario s;
+  s.duration = duration;
+  s.plant_step = step;
+  s.sample_time = step;
+  s.initial_state = Eigen::Vector4d(0.5, 0, 0.25, 0);
+  const Signal sine{Signal::Shape::kSine, 1.0, 1.0, 0.0, 0.0};
+  s.references = {sine, sine};
+  s.transient = 5.0;
+  return s;
+}
+
+// specs B.9 item 7: s_i = s_i(0) e^{-15 t}, e_1 = 0.65 e^{-25t} - 1.15 e^{-15t}, u(0) = [-836.29,
+// -292.95].
+TEST(Seed004KnownModel, MatchesTheClosedFormTransient) {
+  const PlanarArm arm(PlanarArmParams::seed004());
+  auto run = [&](double step, double& u0_1, double& u0_2) {
+    runtime::FeedbackLinearisation<ArmModel> law(ArmModel{&arm}, Eigen::Vector2d(25, 25),
+                                                 Eigen::Vector2d(15, 15));
+    const double x0[4] = {0.5, 0, 0.25, 0}, r0[6] = {0, 1, 0, 0, 1, 0};
+    double u[2];
+    law.step(x0, r0, u);
+    u0_1 = u[0], u0_2 = u[1];
+    SimulationOptions o;
+    o.record_trace = true;
+    o.trace_every = 1;
+    const SimulationResult r = simulate(arm, law, paper_scenario(0.3, step), o);
+    double worst = 0.0;
+    for (const auto& row : r.trace.rows) {
+      const double t = row[0];
+      const double e1 = 0.65 * std::exp(-25 * t) - 1.15 * std::exp(-15 * t);
+      const double e2 = 0.275 * std::exp(-25 * t) - 0.525 * std::exp(-15 * t);
+      worst = std::max({worst, std::abs(row[6] - e1), std::abs(row[8] - e2)});  // e = r - y columns
+    }
+    return worst;
+  };
+  double u1 = 0, u2 = 0;
+  const double coarse = run(1e-3, u1, u2);
+  EXPECT_NEAR(u1, -836.29, 5e-3);
+  EXPECT_NEAR(u2, -292.95, 5e-3);
+  const double fine = run(5e-4, u1, u2);
+  // The sampled law holds u over each period, so it follows the continuous closed form to O(T_s):
+  // halving T_s halves the deviation.
+  EXPECT_LT(coarse, 0.02);
+  EXPECT_NEAR(coarse / fine, 2.0, 0.2);
+}
+
+runtime::MimoRegularisedFuzzyParams seed004_params(double input_bound) {
+  runtime::MimoRegularisedFuzzyParams p;
+  p.outputs = 2;
+  p.sample_time = 1e-4;
+  const runtime::InputPartition mf{{-1.25, 0.0, 1.25}, {0.6, 0.6, 0.6}};
+  p.partitions = {mf, mf, mf, mf};
+  p.lambda = Eigen::Vector2d(25, 25);
+  p.k0 = Eigen::Vector2d(15, 15);
+  p.theta_f0 = Eigen::MatrixXd::Zero(81, 2);
+  p.theta_g0 = Eigen::MatrixXd::Zero(81, 4);
+  p.theta_g0.col(0).setOnes();  // theta_g11(0) = 1, theta_g22(0) = 1 (specs B.10 item 4)
+  p.theta_g0.col(3).setOnes();
+  p.eta_f = p.eta_g = 0.5;
+  p.eta_0 = 0.2;
+  p.eps0 = 1e-3;
+  p.epsbar_f = Eigen::Vector2d(0.2, 0.2);
+  p.epsbar_g = 0.2 * Eigen::Matrix2d::Ones();
+  p.input_bound = input_bound;
+  return p;
+}
+
+TEST(Seed004Adaptive, TracksOnThePaperScenarioAndRespectsTheBound) {
+  const PlanarArm arm(PlanarArmParams::seed004());
+  for (double bound : {std::numeric_limits<double>::infinity(), 150.0, 50.0}) {
+    runtime::MimoRegularisedFuzzyController<double> controller(seed004_params(bound));
+    const Metrics m = simulate(arm, controller, paper_scenario(10.0, 1e-4)).metrics;
+    ASSERT_FALSE(m.diverged) << bound;
+    EXPECT_EQ(m.fault_samples, 0);
+    if (std::isfinite(bound)) {
+      EXPECT_LE(m.max_abs_u, bound) << bound;  // tanh rounds to exactly 1 for large arguments
+    }
+    // The spec's own runs with eta_0 = 0.2 kept max |e_i| over [5, 10] s below 1e-3.
+    if (!std::isfinite(bound)) {
+      EXPECT_LT(m.max_error_after_transient, 1e-3);
+    }
+    std::printf("u_M = %g: max|u| = %.1f, max|e| after 5 s = %.2e, delta = %.3f\n", bound,
+                m.max_abs_u, m.max_error_after_transient, controller.delta());
+  }
+}
+
+}  // namespace
+}  // namespace afc::design
