@@ -156,7 +156,7 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
   Eigen::MatrixXd x = solve_for(q);
   double residual = residual_of(x);
-  for (int step = 0; step < options.refinement_steps; ++step) {
+  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold; ++step) {
     // The error D = X* - X solves the same equation with Q replaced by the residual.
     const Eigen::MatrixXd candidate = x + solve_for(residual_matrix(x));
     const double candidate_residual = residual_of(candidate);

@@ -16,6 +16,9 @@ struct LyapunovOptions {
   /// Iterative refinement steps (each reuses the Schur form; stops early once the residual stops
   /// falling). Zero gives plain Bartels-Stewart.
   int refinement_steps = 2;
+  /// Refine only while the relative residual is above this (the plain solve usually lands near
+  /// 5e-16 already; each refinement step costs about 40 % of a solve). 0 always refines.
+  double refinement_threshold = 1e-14;
   /// min |lambda_i + lambda_j| / ||A||_F below this is reported as singular.
   double singularity_tolerance = 1e-13;
 };

@@ -19,6 +19,8 @@ enum class RiccatiStatus {
 
 struct RiccatiOptions {
   int max_newton_steps = 8;  ///< refinement after the Schur solve (stops when it stops helping)
+  /// Newton steps run only while the relative residual is above this; 0 always refines.
+  double refinement_threshold = 1e-14;
   /// |Re lambda| (CARE) or ||lambda| - 1| (DARE) below this times the matrix norm counts as on
   /// the boundary: no stabilising solution.
   double boundary_tolerance = 1e-10;
