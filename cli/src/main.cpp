@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "afc/io/atomic_file.hpp"
+#include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
 #include "solve_command.hpp"
@@ -24,6 +25,27 @@ int run_simulate(const std::string& params, const std::string& trace_path) {
     std::cout << "wrote " << trace_path << "\n";
   }
   return replay.result.metrics.diverged ? afc::cli::kExitFailure : afc::cli::kExitOk;
+}
+
+int run_export(const std::string& params, const std::string& format, const std::string& out,
+               const std::string& name) {
+  if (format != "cpp-header") {
+    throw afc::io::InputError(params, "--format",
+                              "unknown format '" + format + "' (known: cpp-header)");
+  }
+  const afc::io::FrozenFile frozen = afc::io::load_frozen_file(params);
+  std::string header;
+  try {
+    header = afc::io::export_cpp_header(frozen, name);
+  } catch (const std::invalid_argument& e) {
+    throw afc::io::InputError(params, "--name", e.what());
+  }
+  if (out.empty()) {
+    std::cout << header;
+  } else {
+    afc::io::write_file_atomically(out, header);
+  }
+  return afc::cli::kExitOk;
 }
 
 }  // namespace
@@ -66,6 +88,20 @@ int main(int argc, char** argv) {
   solve->add_option("equation", equation, "lyap, dlyap, care or dare")->required();
   solve->add_option("problem", problem, "the problem file (JSON)")->required();
 
+  std::string export_params, export_format = "cpp-header", export_out,
+                             export_name = "afc_frozen_controller";
+  CLI::App* exporter = app.add_subcommand(
+      "export",
+      "Export a frozen controller for a target without a JSON parser.\n"
+      "  cpp-header: a header defining a function that returns the controller's parameters\n"
+      "              (bit-identical to loading the file), for "
+      "afc::runtime::GpRobustFnnController.\n"
+      "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp");
+  exporter->add_option("params", export_params, "frozen parameter file (*.afc.json)")->required();
+  exporter->add_option("--format", export_format, "cpp-header");
+  exporter->add_option("--out", export_out, "output file (default: standard output)");
+  exporter->add_option("--name", export_name, "name of the generated function (a C++ identifier)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,6 +115,8 @@ int main(int argc, char** argv) {
       return run_simulate(params, trace);
     if (*solve)
       return afc::cli::run_solve(equation, problem, std::cout, std::cerr);
+    if (*exporter)
+      return run_export(export_params, export_format, export_out, export_name);
   } catch (const afc::io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return afc::cli::kExitBadInput;
