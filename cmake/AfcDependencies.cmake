@@ -6,6 +6,12 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 # design: ordered (generalised) Schur forms for the Riccati solvers (resolves to OpenBLAS).
 find_package(LAPACK REQUIRED)
+# lmi: the SDP solver CSDP (libsdp-dev; ../shared/DEPENDENCIES.md section 5 says why CSDP).
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
+find_library(CSDP_LIBRARY sdp REQUIRED)
+add_library(CSDP::csdp INTERFACE IMPORTED)
+target_include_directories(CSDP::csdp SYSTEM INTERFACE ${CSDP_INCLUDE_DIR})
+target_link_libraries(CSDP::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
 # runtime/io: the frozen parameter file.
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).

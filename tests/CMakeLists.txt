@@ -29,6 +29,8 @@ afc_add_test_suite(design_tests LABEL unit
           design/seed004_closed_loop_test.cpp
   LIBS afc_design)
 
+afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
+
 afc_add_test_suite(integration_tests LABEL integration
   SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp integration/solve_command_test.cpp
           integration/header_export_test.cpp

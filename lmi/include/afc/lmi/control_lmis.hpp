@@ -1,0 +1,54 @@
+// Control LMIs built on Problem: Lyapunov stability, bounded real lemma, T-S quadratic stability
+// and parallel distributed compensation (PDC) synthesis.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "afc/lmi/problem.hpp"
+
+namespace afc::lmi {
+
+struct LyapunovLmiResult {
+  Solution solution;
+  Eigen::MatrixXd p;
+};
+
+/// min tr P s.t. P >= I, A^T P + P A + 2 alpha P <= -I (decay rate alpha >= 0: every trajectory
+/// of x' = A x decays at least like e^{-alpha t}). Infeasible when A is not alpha-stable.
+LyapunovLmiResult min_trace_lyapunov(const Eigen::MatrixXd& a, double decay_rate = 0.0);
+
+/// Quadratic stability of the T-S model x' = sum_i h_i(z) A_i x: a common P >= I with
+/// A_i^T P + P A_i <= -I for every rule (min tr P).
+LyapunovLmiResult ts_quadratic_stability(const std::vector<Eigen::MatrixXd>& a);
+
+struct BoundedRealResult {
+  Solution solution;
+  double gamma = 0.0;
+  Eigen::MatrixXd p;
+};
+
+/// Bounded real lemma: min gamma s.t. P >= 0 and
+///   [A^T P + P A,  P B,      C^T;
+///    B^T P,        -gamma I, D^T;
+///    C,            D,        -gamma I] <= 0,
+/// whose optimum is the H-infinity norm of (A, B, C, D) for a stable A.
+BoundedRealResult bounded_real_gamma(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                     const Eigen::MatrixXd& c, const Eigen::MatrixXd& d);
+
+struct PdcResult {
+  Solution solution;
+  std::vector<Eigen::MatrixXd> gains;  ///< K_i of u = -sum_i h_i K_i x
+  Eigen::MatrixXd p;                   ///< the common Lyapunov matrix X^{-1}
+  bool certified = false;              ///< the closed-loop conditions re-checked with P and K_i
+};
+
+/// PDC state feedback for x' = sum_i h_i (A_i x + B_i u) (Wang, Tanaka & Griffin 1996): with
+/// X = P^{-1} >= I and M_i = K_i X,
+///   A_i X + X A_i^T - B_i M_i - M_i^T B_i^T <= -I                    for every i,
+///   (A_i + A_j) X + X (A_i + A_j)^T - B_i M_j - M_j^T B_i^T - B_j M_i - M_i^T B_j^T <= 0   i < j.
+/// (The conditions are homogeneous in (X, M), so the unit margins lose no generality.)
+PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
+                        const std::vector<Eigen::MatrixXd>& b);
+
+}  // namespace afc::lmi

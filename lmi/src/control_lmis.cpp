@@ -1,0 +1,154 @@
+#include "afc/lmi/control_lmis.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <stdexcept>
+
+#include "afc/lmi/definiteness.hpp"
+
+namespace afc::lmi {
+namespace {
+
+Expression trace_of(const Expression& p) {
+  Expression t(Eigen::MatrixXd::Zero(1, 1));
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    Eigen::MatrixXd pick = Eigen::MatrixXd::Zero(1, p.rows());
+    pick(0, i) = 1.0;
+    t += pick * p * pick.transpose();
+  }
+  return t;
+}
+
+Eigen::MatrixXd value_of(const Expression& e, const Solution& s) {
+  return e.evaluate(s.y);
+}
+
+}  // namespace
+
+LyapunovLmiResult min_trace_lyapunov(const Eigen::MatrixXd& a, double decay_rate) {
+  if (a.rows() != a.cols() || a.rows() == 0)
+    throw std::invalid_argument("A must be square");
+  const Eigen::Index n = a.rows();
+  Problem problem;
+  const Expression p = problem.symmetric(static_cast<int>(n), "P");
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  problem.require_positive(p - Expression(identity), 0.0, "P >= I");
+  problem.require_negative(a.transpose() * p + p * a + 2.0 * decay_rate * p + Expression(identity),
+                           0.0, "A^T P + P A + 2 alpha P <= -I");
+  problem.minimize(trace_of(p));
+  LyapunovLmiResult out;
+  out.solution = problem.solve();
+  if (out.solution.ok())
+    out.p = value_of(p, out.solution);
+  return out;
+}
+
+LyapunovLmiResult ts_quadratic_stability(const std::vector<Eigen::MatrixXd>& a) {
+  if (a.empty())
+    throw std::invalid_argument("T-S model: needs at least one rule");
+  const Eigen::Index n = a[0].rows();
+  Problem problem;
+  const Expression p = problem.symmetric(static_cast<int>(n), "P");
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  problem.require_positive(p - Expression(identity), 0.0, "P >= I");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].rows() != n || a[i].cols() != n)
+      throw std::invalid_argument("T-S model: every A_i must be n x n");
+    problem.require_negative(a[i].transpose() * p + p * a[i] + Expression(identity), 0.0,
+                             "rule " + std::to_string(i));
+  }
+  problem.minimize(trace_of(p));
+  LyapunovLmiResult out;
+  out.solution = problem.solve();
+  if (out.solution.ok())
+    out.p = value_of(p, out.solution);
+  return out;
+}
+
+BoundedRealResult bounded_real_gamma(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                     const Eigen::MatrixXd& c, const Eigen::MatrixXd& d) {
+  const Eigen::Index n = a.rows(), m = b.cols(), q = c.rows();
+  if (a.cols() != n || b.rows() != n || c.cols() != n || d.rows() != q || d.cols() != m) {
+    throw std::invalid_argument(
+        "bounded real lemma: sizes must be A n x n, B n x m, C p x n, D p x m");
+  }
+  Problem problem;
+  const Expression p = problem.symmetric(static_cast<int>(n), "P");
+  const Expression gamma = problem.scalar("gamma");
+  problem.require_positive(p, 0.0, "P >= 0");
+  auto scaled_identity = [&](Eigen::Index k) {
+    // gamma I_k as an expression: sum over the diagonal of gamma * e_i e_i^T.
+    Expression e(Eigen::MatrixXd::Zero(k, k));
+    for (Eigen::Index i = 0; i < k; ++i) {
+      Eigen::MatrixXd col = Eigen::MatrixXd::Zero(k, 1);
+      col(i, 0) = 1.0;
+      e += col * gamma * col.transpose();
+    }
+    return e;
+  };
+  const Expression lmi = Expression::block({
+      {a.transpose() * p + p * a, p * b, Expression(c.transpose())},
+      {b.transpose() * p, -scaled_identity(m), Expression(d.transpose())},
+      {Expression(c), Expression(d), -scaled_identity(q)},
+  });
+  problem.require_negative(lmi, 0.0, "bounded real lemma");
+  problem.minimize(gamma);
+  BoundedRealResult out;
+  out.solution = problem.solve();
+  if (out.solution.ok()) {
+    out.gamma = value_of(gamma, out.solution)(0, 0);
+    out.p = value_of(p, out.solution);
+  }
+  return out;
+}
+
+PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
+                        const std::vector<Eigen::MatrixXd>& b) {
+  if (a.empty() || a.size() != b.size())
+    throw std::invalid_argument("PDC: needs as many B_i as A_i (at least one)");
+  const Eigen::Index n = a[0].rows(), m = b[0].cols();
+  Problem problem;
+  const Expression x = problem.symmetric(static_cast<int>(n), "X");
+  std::vector<Expression> gains_x;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    gains_x.push_back(
+        problem.full(static_cast<int>(m), static_cast<int>(n), "M" + std::to_string(i)));
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  problem.require_positive(x - Expression(identity), 0.0, "X >= I");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Expression bm = b[i] * gains_x[i];
+    problem.require_negative(
+        a[i] * x + x * a[i].transpose() - bm - bm.transpose() + Expression(identity), 0.0,
+        "rule " + std::to_string(i));
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      const Expression cross = (a[i] + a[j]) * x + x * (a[i] + a[j]).transpose() -
+                               b[i] * gains_x[j] - (b[i] * gains_x[j]).transpose() -
+                               b[j] * gains_x[i] - (b[j] * gains_x[i]).transpose();
+      problem.require_negative(cross, 0.0, "rules " + std::to_string(i) + "," + std::to_string(j));
+    }
+  }
+  PdcResult out;
+  out.solution = problem.solve();
+  if (!out.solution.ok())
+    return out;
+  const Eigen::MatrixXd xv = value_of(x, out.solution);
+  out.p = xv.inverse();
+  out.p = 0.5 * (out.p + out.p.transpose());
+  for (const auto& mx : gains_x)
+    out.gains.push_back(value_of(mx, out.solution) * out.p);
+  // Re-check the closed loop with P and K_i: G_ij = A_i - B_i K_j,
+  // G_ii^T P + P G_ii < 0 and (G_ij + G_ji)^T P + P (G_ij + G_ji) <= 0.
+  out.certified = check_positive_definite(out.p).holds;
+  for (std::size_t i = 0; i < a.size() && out.certified; ++i) {
+    const Eigen::MatrixXd gii = a[i] - b[i] * out.gains[i];
+    out.certified = check_positive_definite(-(gii.transpose() * out.p + out.p * gii)).holds;
+    for (std::size_t j = i + 1; j < a.size() && out.certified; ++j) {
+      const Eigen::MatrixXd g = a[i] - b[i] * out.gains[j] + a[j] - b[j] * out.gains[i];
+      out.certified =
+          check_positive_definite(-(g.transpose() * out.p + out.p * g), -1e-9 * out.p.norm()).holds;
+    }
+  }
+  return out;
+}
+
+}  // namespace afc::lmi
