@@ -10,3 +10,7 @@ target_link_libraries(SLICOT::slicot INTERFACE ${SLICOT_LIBRARY} LAPACK::LAPACK)
 add_executable(solvers_vs_slicot solvers_vs_slicot.cpp)
 target_link_libraries(solvers_vs_slicot PRIVATE afc_design SLICOT::slicot)
 afc_set_warnings(solvers_vs_slicot)
+
+add_executable(lmi_bench lmi_bench.cpp)
+target_link_libraries(lmi_bench PRIVATE afc_lmi benchmark::benchmark_main)
+afc_set_warnings(lmi_bench)

@@ -102,29 +102,41 @@ BoundedRealResult bounded_real_gamma(const Eigen::MatrixXd& a, const Eigen::Matr
   return out;
 }
 
-PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
-                        const std::vector<Eigen::MatrixXd>& b) {
+namespace {
+
+PdcResult pdc_core(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
+                   bool relaxed, int simultaneous_rules) {
   if (a.empty() || a.size() != b.size())
     throw std::invalid_argument("PDC: needs as many B_i as A_i (at least one)");
+  if (relaxed && simultaneous_rules < 1)
+    throw std::invalid_argument("PDC: simultaneous rules must be >= 1");
   const Eigen::Index n = a[0].rows(), m = b[0].cols();
   Problem problem;
   const Expression x = problem.symmetric(static_cast<int>(n), "X");
   std::vector<Expression> gains_x;
-  for (std::size_t i = 0; i < a.size(); ++i)
+  for (std::size_t i = 0; i < a.size(); ++i) {
     gains_x.push_back(
         problem.full(static_cast<int>(m), static_cast<int>(n), "M" + std::to_string(i)));
+  }
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  const bool has_cross = a.size() > 1;
+  const Expression slack = relaxed && has_cross ? problem.symmetric(static_cast<int>(n), "Y")
+                                                : Expression(Eigen::MatrixXd::Zero(n, n));
   problem.require_positive(x - Expression(identity), 0.0, "X >= I");
+  if (relaxed && has_cross)
+    problem.require_positive(slack, 0.0, "Y >= 0");
+  const double extra = relaxed ? static_cast<double>(simultaneous_rules - 1) : 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Expression bm = b[i] * gains_x[i];
-    problem.require_negative(
-        a[i] * x + x * a[i].transpose() - bm - bm.transpose() + Expression(identity), 0.0,
-        "rule " + std::to_string(i));
+    problem.require_negative(a[i] * x + x * a[i].transpose() - bm - bm.transpose() + extra * slack +
+                                 Expression(identity),
+                             0.0, "rule " + std::to_string(i));
     for (std::size_t j = i + 1; j < a.size(); ++j) {
       const Expression cross = (a[i] + a[j]) * x + x * (a[i] + a[j]).transpose() -
                                b[i] * gains_x[j] - (b[i] * gains_x[j]).transpose() -
                                b[j] * gains_x[i] - (b[j] * gains_x[i]).transpose();
-      problem.require_negative(cross, 0.0, "rules " + std::to_string(i) + "," + std::to_string(j));
+      problem.require_negative(relaxed ? cross - 2.0 * slack : cross, 0.0,
+                               "rules " + std::to_string(i) + "," + std::to_string(j));
     }
   }
   PdcResult out;
@@ -136,18 +148,55 @@ PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
   out.p = 0.5 * (out.p + out.p.transpose());
   for (const auto& mx : gains_x)
     out.gains.push_back(value_of(mx, out.solution) * out.p);
-  // Re-check the closed loop with P and K_i: G_ij = A_i - B_i K_j,
-  // G_ii^T P + P G_ii < 0 and (G_ij + G_ji)^T P + P (G_ij + G_ji) <= 0.
+  // Re-check with P = X^{-1} and K_i alone (no solver variables): every rule's own loop
+  // G_ii = A_i - B_i K_i must satisfy G_ii^T P + P G_ii < 0 (both condition sets imply it), and
+  // for the basic conditions the pairs (G_ij + G_ji)^T P + P (G_ij + G_ji) <= 0 as well.
   out.certified = check_positive_definite(out.p).holds;
   for (std::size_t i = 0; i < a.size() && out.certified; ++i) {
     const Eigen::MatrixXd gii = a[i] - b[i] * out.gains[i];
     out.certified = check_positive_definite(-(gii.transpose() * out.p + out.p * gii)).holds;
-    for (std::size_t j = i + 1; j < a.size() && out.certified; ++j) {
+    for (std::size_t j = i + 1; j < a.size() && out.certified && !relaxed; ++j) {
       const Eigen::MatrixXd g = a[i] - b[i] * out.gains[j] + a[j] - b[j] * out.gains[i];
       out.certified =
           check_positive_definite(-(g.transpose() * out.p + out.p * g), -1e-9 * out.p.norm()).holds;
     }
   }
+  return out;
+}
+
+}  // namespace
+
+PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
+                        const std::vector<Eigen::MatrixXd>& b) {
+  return pdc_core(a, b, false, 1);
+}
+
+PdcResult pdc_synthesis_relaxed(const std::vector<Eigen::MatrixXd>& a,
+                                const std::vector<Eigen::MatrixXd>& b, int simultaneous_rules) {
+  return pdc_core(a, b, true, simultaneous_rules);
+}
+
+ObserverLmiResult observer_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
+                                double decay_rate) {
+  const Eigen::Index n = a.rows(), p = c.rows();
+  if (a.cols() != n || c.cols() != n)
+    throw std::invalid_argument("observer: A must be n x n and C p x n");
+  Problem problem;
+  const Expression pv = problem.symmetric(static_cast<int>(n), "P");
+  const Expression y = problem.full(static_cast<int>(n), static_cast<int>(p), "Y");
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  problem.require_positive(pv - Expression(identity), 0.0, "P >= I");
+  const Expression yc = y * c;
+  problem.require_negative(a.transpose() * pv + pv * a - yc - yc.transpose() +
+                               2.0 * decay_rate * pv + Expression(identity),
+                           0.0, "observer error decay");
+  problem.minimize(trace_of(pv));
+  ObserverLmiResult out;
+  out.solution = problem.solve();
+  if (!out.solution.ok())
+    return out;
+  out.p = value_of(pv, out.solution);
+  out.gain = out.p.ldlt().solve(value_of(y, out.solution));
   return out;
 }
 

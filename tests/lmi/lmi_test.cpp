@@ -161,3 +161,29 @@ TEST(LmiModel, ExpressionsAndSdpaExport) {
 
 }  // namespace
 }  // namespace afc::lmi
+
+namespace afc::lmi {
+namespace {
+
+TEST(ControlLmis, ObserverGainPlacesTheErrorDynamics) {
+  const Eigen::Matrix2d a = (Eigen::Matrix2d() << 0, 1, 3, -1).finished();  // unstable
+  const Eigen::RowVector2d c(1, 0);
+  const ObserverLmiResult r = observer_gain(a, c, 1.0);
+  ASSERT_TRUE(r.solution.ok()) << r.solution.reason;
+  const Eigen::Matrix2d closed = a - r.gain * c;
+  EXPECT_LT(Eigen::EigenSolver<Eigen::Matrix2d>(closed).eigenvalues().real().maxCoeff(),
+            -1.0 + 1e-6);
+}
+
+TEST(ControlLmis, RelaxedPdcIsAtLeastAsFeasibleAsTheBasicConditions) {
+  const Eigen::Matrix2d a1 = (Eigen::Matrix2d() << 0, 1, 17.294, 0).finished();
+  const Eigen::Matrix2d a2 = (Eigen::Matrix2d() << 0, 1, 9.365, 0).finished();
+  const Eigen::Vector2d b1(0, -0.1765), b2(0, -0.0779);
+  const PdcResult r = pdc_synthesis_relaxed({a1, a2}, {b1, b2}, 2);
+  ASSERT_TRUE(r.solution.ok()) << r.solution.reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_THROW(pdc_synthesis_relaxed({a1}, {b1}, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace afc::lmi

@@ -51,4 +51,23 @@ struct PdcResult {
 PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
                         const std::vector<Eigen::MatrixXd>& b);
 
+/// The relaxed PDC conditions of Tanaka, Ikeda & Wang (1998): with s the largest number of rules
+/// that fire at once (s >= 1) and a slack Y >= 0,
+///   A_i X + X A_i^T - B_i M_i - M_i^T B_i^T + (s - 1) Y <= -I,
+///   (A_i + A_j) X + X (A_i + A_j)^T - B_i M_j - M_j^T B_i^T - B_j M_i - M_i^T B_j^T - 2 Y <= 0,
+/// which are feasible whenever the basic conditions are (Y = 0) and often when they are not.
+PdcResult pdc_synthesis_relaxed(const std::vector<Eigen::MatrixXd>& a,
+                                const std::vector<Eigen::MatrixXd>& b, int simultaneous_rules);
+
+struct ObserverLmiResult {
+  Solution solution;
+  Eigen::MatrixXd gain;  ///< L: the error e = x - x_hat obeys e' = (A - L C) e
+  Eigen::MatrixXd p;
+};
+
+/// Observer gain synthesis: P >= I, A^T P + P A - C^T Y^T - Y C + 2 alpha P <= -I with Y = P L,
+/// so A - L C is stable with decay rate alpha (min tr P).
+ObserverLmiResult observer_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
+                                double decay_rate = 0.0);
+
 }  // namespace afc::lmi
