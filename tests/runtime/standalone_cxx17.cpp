@@ -31,3 +31,4 @@ template class afc::runtime::GpRobustFnnController<float>;
 template class afc::runtime::SimplifiedIntervalFnn<float>;
 template class afc::runtime::ErrorObserver<float>;
 template class afc::runtime::HInfinityDelayTerm<float>;
+#include "afc/runtime/schemes/hinf_tracking.hpp"
