@@ -159,7 +159,8 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
   // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N.
   double residual = care_residual(a, g, q, x);
-  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold; ++step) {
+  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
+       ++step) {
     const Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x);
     const LyapunovResult l = solve_continuous_lyapunov(a - g * x, rx);
     if (!l.ok())
@@ -304,7 +305,8 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   }
   // Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k.
   double residual = dare_residual(a, b, q, r, x);
-  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold; ++step) {
+  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
+       ++step) {
     const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
     const LyapunovResult s =
         solve_discrete_lyapunov(a - b * k, symmetric_part(q + k.transpose() * r * k));

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "../random_matrices.hpp"
+
 namespace afc::design {
 namespace {
 
@@ -37,24 +39,11 @@ TEST(HInfinityNorm, LightlyDampedSecondOrderClosedForm) {
 
 TEST(HInfinityNorm, RandomMimoSystemsAgreeWithADenseSweep) {
   std::mt19937 rng(12);
-  std::normal_distribution<double> normal;
   for (int trial = 0; trial < 5; ++trial) {
     const int n = 6, m = 2, p = 3;
-    Eigen::MatrixXd a(n, n), b(n, m), c(p, n), d(p, m);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        a(i, j) = normal(rng);
-    a -= (Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff() + 0.3) *
-         Eigen::MatrixXd::Identity(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < m; ++j)
-        b(i, j) = normal(rng);
-    for (int i = 0; i < p; ++i)
-      for (int j = 0; j < n; ++j)
-        c(i, j) = normal(rng);
-    for (int i = 0; i < p; ++i)
-      for (int j = 0; j < m; ++j)
-        d(i, j) = 0.1 * normal(rng);
+    const Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.3), b = test::random_matrix(n, m, rng),
+                          c = test::random_matrix(p, n, rng),
+                          d = test::random_matrix(p, m, rng, 0.1);
     const HInfinityNormResult r = hinf_norm(a, b, c, d);
     ASSERT_TRUE(r.ok) << r.reason;
     double sweep = 0.0;

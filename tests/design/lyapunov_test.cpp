@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
+#include "../random_matrices.hpp"
 #include "afc/runtime/math/companion.hpp"
 
 namespace afc::design {
@@ -38,14 +39,7 @@ TEST(Lyapunov, ComplexPairClosedForm) {
 
 double residual_of_random_problem(int n, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(n, n), m(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      a(i, j) = normal(rng), m(i, j) = normal(rng);
-  // Shift to make A stable (and non-normal, with complex eigenvalues).
-  const double abscissa = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().real().maxCoeff();
-  a -= (abscissa + 0.5) * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5), m = test::random_matrix(n, n, rng);
   const Eigen::MatrixXd q = m * m.transpose() + Eigen::MatrixXd::Identity(n, n);
   const LyapunovResult r = solve_continuous_lyapunov(a, q);
   EXPECT_TRUE(r.ok()) << r.reason;
@@ -192,11 +186,8 @@ TEST(DiscreteLyapunov, RandomSchurStableProblems) {
   for (int n : {2, 10, 50}) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       std::mt19937 rng(seed);
-      std::normal_distribution<double> normal;
-      Eigen::MatrixXd a(n, n), m(n, n);
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          a(i, j) = normal(rng), m(i, j) = normal(rng);
+      Eigen::MatrixXd a = test::random_matrix(n, n, rng);
+      const Eigen::MatrixXd m = test::random_matrix(n, n, rng);
       const double radius =
           Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues().cwiseAbs().maxCoeff();
       a *= 0.95 / radius;

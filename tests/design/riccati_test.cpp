@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "../random_matrices.hpp"
+
 namespace afc::design {
 namespace {
 
@@ -55,16 +57,12 @@ TEST(Care, Seed003CrossCheckWithIdentityG) {
 TEST(Care, RandomProblemsAreSolvedToRoundOff) {
   for (int n : {2, 10, 50}) {
     std::mt19937 rng(static_cast<unsigned>(n));
-    std::normal_distribution<double> normal;
     // Spectral radius about 1 and three inputs: well-conditioned problems (a random 50-state system
     // with two inputs is nearly uncontrollable, and its X is ill-determined in any solver).
-    Eigen::MatrixXd a(n, n), b(n, 3), c(n, n);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j)
-        a(i, j) = normal(rng) / std::sqrt(n), c(i, j) = normal(rng) / std::sqrt(n);
-      for (int j = 0; j < 3; ++j)
-        b(i, j) = normal(rng);
-    }
+    const double scale = 1.0 / std::sqrt(n);
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, scale),
+                          c = test::random_matrix(n, n, rng, scale),
+                          b = test::random_matrix(n, 3, rng);
     const Eigen::MatrixXd q = c.transpose() * c;
     const RiccatiResult r = solve_care(a, b, q, Eigen::Matrix3d::Identity());
     ASSERT_TRUE(r.ok()) << r.reason;
@@ -115,13 +113,8 @@ TEST(Dare, ScalarClosedForm) {
 TEST(Dare, RandomProblemsAreSolvedToRoundOff) {
   for (int n : {2, 10, 30}) {
     std::mt19937 rng(static_cast<unsigned>(100 + n));
-    std::normal_distribution<double> normal;
-    Eigen::MatrixXd a(n, n), b(n, 2);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j)
-        a(i, j) = normal(rng) / std::sqrt(n);
-      b(i, 0) = normal(rng), b(i, 1) = normal(rng);
-    }
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
+                          b = test::random_matrix(n, 2, rng);
     const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n), rr = Eigen::Matrix2d::Identity();
     const RiccatiResult r = solve_dare(a, b, q, rr);
     ASSERT_TRUE(r.ok()) << r.reason;

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "../random_matrices.hpp"
 #include "afc/design/hinf_norm.hpp"
 #include "afc/lmi/control_lmis.hpp"
 #include "afc/lmi/problem.hpp"
@@ -32,24 +33,11 @@ TEST(LmiAcceptance, MinTraceLyapunov) {
 
 TEST(LmiAcceptance, BoundedRealLemmaEqualsTheHInfinityNorm) {
   std::mt19937 rng(77);
-  std::normal_distribution<double> normal;
   for (int trial = 0; trial < 10; ++trial) {
     const int n = 2 + trial % 4, m = 1 + trial % 2, p = 1 + (trial / 2) % 2;
-    Eigen::MatrixXd a(n, n), b(n, m), c(p, n), d(p, m);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        a(i, j) = normal(rng);
-    a -= (Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff() + 0.5) *
-         Eigen::MatrixXd::Identity(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < m; ++j)
-        b(i, j) = normal(rng);
-    for (int i = 0; i < p; ++i)
-      for (int j = 0; j < n; ++j)
-        c(i, j) = normal(rng);
-    for (int i = 0; i < p; ++i)
-      for (int j = 0; j < m; ++j)
-        d(i, j) = 0.2 * normal(rng);
+    const Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5), b = test::random_matrix(n, m, rng),
+                          c = test::random_matrix(p, n, rng),
+                          d = test::random_matrix(p, m, rng, 0.2);
     const BoundedRealResult brl = bounded_real_gamma(a, b, c, d);
     ASSERT_TRUE(brl.solution.ok()) << brl.solution.reason;
     const design::HInfinityNormResult hinf = design::hinf_norm(a, b, c, d);
