@@ -83,6 +83,13 @@ Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& m) {
   return 0.5 * (m + m.transpose());
 }
 
+RiccatiResult no_stabilising_solution(std::string reason) {
+  RiccatiResult r;
+  r.status = RiccatiStatus::kNoStabilisingSolution;
+  r.reason = std::move(reason);
+  return r;
+}
+
 // X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2].
 bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
   const Eigen::MatrixXd y1 = basis.topRows(n), y2 = basis.bottomRows(n);
@@ -129,9 +136,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
          &m, work.data(), &lwork, bwork.data(), &info, 1, 1);
   if (info != 0 && info != m + 2) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason = "LAPACK dgees failed (info " + std::to_string(info) + ")";
-    return result;
+    return no_stabilising_solution("LAPACK dgees failed (info " + std::to_string(info) + ")");
   }
   double closest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < m; ++i)
@@ -140,19 +145,15 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
       std::max(1.0, std::sqrt(a.squaredNorm() * 2 + alpha * alpha * g.squaredNorm() +
                               q.squaredNorm() / (alpha * alpha)));
   if (closest <= options.boundary_tolerance * h_norm || sdim != n) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason =
+    return no_stabilising_solution(
         "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
         " of) the imaginary axis: no stabilising solution (is (A, B) stabilisable and (Q, A) "
-        "detectable?)";
-    return result;
+        "detectable?)");
   }
   Eigen::MatrixXd x;
   if (!solution_from_basis(vs.leftCols(n), n, x)) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason =
-        "the stable invariant subspace has a singular upper block: no stabilising solution";
-    return result;
+    return no_stabilising_solution(
+        "the stable invariant subspace has a singular upper block: no stabilising solution");
   }
   x *= alpha;
 
@@ -188,9 +189,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   }
   result.closed_loop_abscissa = max_real_part(a - g * x);
   if (!(result.closed_loop_abscissa < 0.0)) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason = "the computed solution does not stabilise A - G X";
-    return result;
+    return no_stabilising_solution("the computed solution does not stabilise A - G X");
   }
   result.status = RiccatiStatus::kOk;
   result.x = std::move(x);
@@ -278,9 +277,7 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
          ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, work.data(), &lwork,
          bwork.data(), &info, 1, 1, 1);
   if (info != 0 && info != m + 2) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason = "LAPACK dgges failed (info " + std::to_string(info) + ")";
-    return result;
+    return no_stabilising_solution("LAPACK dgges failed (info " + std::to_string(info) + ")");
   }
   double closest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < m; ++i) {
@@ -289,19 +286,15 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                               std::max({std::hypot(ar[i], ai[i]), std::abs(beta[i]), 1e-300}));
   }
   if (closest <= options.boundary_tolerance || sdim != n) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason =
+    return no_stabilising_solution(
         "the symplectic pencil has eigenvalues on (or within " + std::to_string(closest) +
         " of) the unit circle: no stabilising solution (is (A, B) stabilisable and (Q, A) "
-        "detectable?)";
-    return result;
+        "detectable?)");
   }
   Eigen::MatrixXd x;
   if (!solution_from_basis(vsr.leftCols(n), n, x)) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason =
-        "the stable deflating subspace has a singular upper block: no stabilising solution";
-    return result;
+    return no_stabilising_solution(
+        "the stable deflating subspace has a singular upper block: no stabilising solution");
   }
   // Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k.
   double residual = dare_residual(a, b, q, r, x);
@@ -322,9 +315,7 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
   result.closed_loop_abscissa = spectral_radius(a - b * k);
   if (!(result.closed_loop_abscissa < 1.0)) {
-    result.status = RiccatiStatus::kNoStabilisingSolution;
-    result.reason = "the computed solution does not stabilise A - B K";
-    return result;
+    return no_stabilising_solution("the computed solution does not stabilise A - B K");
   }
   result.status = RiccatiStatus::kOk;
   result.x = std::move(x);
