@@ -16,6 +16,8 @@ target_link_libraries(CSDP::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).
 find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+# tuning: parallel evaluation of scenarios.
+find_package(Threads REQUIRED)
 # cli: YAML configs and the command line.
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)

@@ -75,8 +75,20 @@ std::string summary_text(const TuneConfig& config, const tuning::TuningOutcome& 
                   config.problem.parameters[i].name.c_str(), o.initial_values[i], o.best_values[i]);
     out << line;
   }
-  out << "\nstarting configuration:\n" << format_metrics(o.initial.metrics, o.initial.cost);
-  out << "\ntuned configuration:\n" << format_metrics(o.best.metrics, o.best.cost);
+  if (!config.problem.variations.empty()) {
+    out << "\ncost over " << o.best.case_costs.size() << " cases (nominal first):\n";
+    out << "  start: " << exact(o.initial.cost) << " from";
+    for (double c : o.initial.case_costs)
+      out << " " << exact(c);
+    out << "\n  tuned: " << exact(o.best.cost) << " from";
+    for (double c : o.best.case_costs)
+      out << " " << exact(c);
+    out << "\n";
+  }
+  out << "\nstarting configuration (nominal case):\n"
+      << format_metrics(o.initial.metrics, o.initial.nominal_cost);
+  out << "\ntuned configuration (nominal case):\n"
+      << format_metrics(o.best.metrics, o.best.nominal_cost);
   return out.str();
 }
 
@@ -129,21 +141,22 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
     tuned[config.problem.parameters[i].name] = o.best_values[i];
   }
-  f.provenance = {
-      {"afc_version", AFC_VERSION},
-      {"created", utc_now()},
-      {"config", config.path},
-      {"config_sha256", config.sha256},
-      {"example", config.name},
-      {"optimiser", config.problem.search.algorithm},
-      {"optimiser_seed", config.problem.search.seed},
-      {"consequent_seed", config.problem.spec.seed},
-      {"evaluations", o.search.evaluations},
-      {"stop_reason", o.search.stop_reason},
-      {"seconds", o.seconds},
-      {"tuned_values", tuned},
-      {"scenario_costs", nlohmann::json::array({metrics_to_json(o.best.metrics, o.best.cost)})},
-      {"starting_cost", o.initial.cost}};
+  f.provenance = {{"afc_version", AFC_VERSION},
+                  {"created", utc_now()},
+                  {"config", config.path},
+                  {"config_sha256", config.sha256},
+                  {"example", config.name},
+                  {"optimiser", config.problem.search.algorithm},
+                  {"optimiser_seed", config.problem.search.seed},
+                  {"consequent_seed", config.problem.spec.seed},
+                  {"evaluations", o.search.evaluations},
+                  {"stop_reason", o.search.stop_reason},
+                  {"seconds", o.seconds},
+                  {"tuned_values", tuned},
+                  {"nominal_metrics", metrics_to_json(o.best.metrics, o.best.nominal_cost)},
+                  {"scenario_costs", o.best.case_costs},
+                  {"aggregate_cost", o.best.cost},
+                  {"starting_cost", o.initial.cost}};
   f.scenario = {{"plant", config.plant_json},
                 {"simulation", config.scenario_json},
                 {"cost", cost_to_json(config.problem.weights)}};

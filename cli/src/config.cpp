@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "afc/design/plants/inverted_pendulum.hpp"
@@ -319,7 +320,43 @@ TuneConfig load_tune_config(const std::string& path) {
   config.scenario_json = scenario_to_json(problem.scenario);
 
   const JsonField t = root.at("tuning");
-  t.require_only({"algorithm", "max_evaluations", "seed", "initial_step", "cost", "parameters"});
+  t.require_only(
+      {"algorithm", "max_evaluations", "seed", "initial_step", "cost", "parameters", "scenarios"});
+  if (auto sc = t.find("scenarios")) {
+    sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
+    const auto nominal = std::static_pointer_cast<const design::InvertedPendulum>(problem.plant);
+    if (auto scales = sc->find("mass_scales")) {
+      for (std::size_t i = 0; i < scales->size(); ++i) {
+        const double scale = scales->element(i).positive();
+        design::InvertedPendulumParams p = nominal->params();
+        p.cart_mass *= scale;
+        p.pole_mass *= scale;
+        tuning::TuningCase c;
+        char name[32];
+        std::snprintf(name, sizeof name, "masses_x%g", scale);
+        c.name = name;
+        c.plant = std::make_shared<design::InvertedPendulum>(p);
+        c.scenario = problem.scenario;
+        problem.variations.push_back(std::move(c));
+      }
+    }
+    if (auto agg = sc->find("aggregate")) {
+      static const tuning::Aggregation kKinds[] = {
+          tuning::Aggregation::kMean, tuning::Aggregation::kWorst, tuning::Aggregation::kCvar};
+      problem.aggregation = kKinds[agg->choice({"mean", "worst", "cvar"})];
+    }
+    if (auto alpha = sc->find("cvar_alpha")) {
+      problem.cvar_alpha = alpha->positive();
+      if (problem.cvar_alpha > 1.0)
+        alpha->fail("must lie in (0, 1]");
+    }
+    if (auto threads = sc->find("threads")) {
+      const long n = threads->integer();
+      if (n < 1 || n > 256)
+        threads->fail("must lie in [1, 256]");
+      problem.threads = static_cast<int>(n);
+    }
+  }
   problem.search.algorithm = t.at("algorithm").string();
   if (!tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
     t.at("algorithm")

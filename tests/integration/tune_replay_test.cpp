@@ -29,7 +29,8 @@ TEST(TuneReplay, ReplayOfTheFrozenFileReproducesTheTunedRunExactly) {
   EXPECT_EQ(replayed.max_abs_u, tuned.max_abs_u);
   EXPECT_EQ(replayed.control_energy, tuned.control_energy);
   EXPECT_EQ(replayed.max_parameter_norms, tuned.max_parameter_norms);
-  EXPECT_EQ(replay.cost, run.outcome.best.cost);
+  EXPECT_EQ(replay.cost, run.outcome.best.nominal_cost);
+  EXPECT_EQ(run.outcome.best.cost, run.outcome.best.nominal_cost);  // a single case
   EXPECT_EQ(replay.result.trace.to_csv(), test::read_text(dir.path() / "trace.csv"));
 
   // The certificate travelled with the controller and is sound.
@@ -69,7 +70,8 @@ TEST(TuneReplay, DefaultExampleThroughTheBinaryAsReadmeRunsIt) {
   const test::CommandResult sim = test::run_afc("simulate '" + out + "/params.afc.json'", dir);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const std::string summary = test::read_text(out + "/summary.txt");
-  const std::string tuned_block = summary.substr(summary.find("tuned configuration:\n") + 21);
+  const std::string marker = "tuned configuration (nominal case):\n";
+  const std::string tuned_block = summary.substr(summary.find(marker) + marker.size());
   const std::string replay_block = sim.out.substr(sim.out.find('\n') + 1);
   EXPECT_EQ(replay_block, tuned_block);
 }

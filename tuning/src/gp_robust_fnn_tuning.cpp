@@ -1,7 +1,11 @@
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <thread>
 
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
@@ -72,16 +76,71 @@ Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& val
     return out;
   }
   out.valid = true;
-  design::Scenario scenario = problem.scenario;
-  scenario.sample_time = out.design.params.sample_time;
-  runtime::GpRobustFnnController<double> controller(out.design.params);
-  design::SimulationOptions options;
-  options.record_trace = record_trace;
-  design::SimulationResult sim = design::simulate(*problem.plant, controller, scenario, options);
-  out.metrics = std::move(sim.metrics);
-  out.trace = std::move(sim.trace);
-  out.cost = price(out.metrics, scenario, problem.weights);
+  // Case 0 is the nominal plant and scenario, then the variations. Each case has its own
+  // controller and result slot, and the aggregate is formed in case order, so the outcome is the
+  // same on any number of threads.
+  const std::size_t cases = 1 + problem.variations.size();
+  std::vector<design::SimulationResult> results(cases);
+  std::vector<double> costs(cases);
+  auto run_case = [&](std::size_t k) {
+    const design::Plant& plant = k == 0 ? *problem.plant : *problem.variations[k - 1].plant;
+    design::Scenario scenario = k == 0 ? problem.scenario : problem.variations[k - 1].scenario;
+    scenario.sample_time = out.design.params.sample_time;
+    runtime::GpRobustFnnController<double> controller(out.design.params);
+    design::SimulationOptions options;
+    options.record_trace = record_trace && k == 0;
+    results[k] = design::simulate(plant, controller, scenario, options);
+    costs[k] = price(results[k].metrics, scenario, problem.weights);
+  };
+  const int workers = std::max(1, std::min<int>(problem.threads, static_cast<int>(cases)));
+  if (workers == 1) {
+    for (std::size_t k = 0; k < cases; ++k)
+      run_case(k);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) {
+      pool.emplace_back([&, w] {
+        for (std::size_t k = static_cast<std::size_t>(w); k < cases;
+             k += static_cast<std::size_t>(workers))
+          run_case(k);
+      });
+    }
+    for (auto& t : pool)
+      t.join();
+  }
+  out.metrics = std::move(results[0].metrics);
+  out.trace = std::move(results[0].trace);
+  out.nominal_cost = costs[0];
+  out.case_costs = costs;
+  out.cost = aggregate_costs(costs, problem.aggregation, problem.cvar_alpha);
   return out;
+}
+
+double aggregate_costs(const std::vector<double>& costs, Aggregation aggregation,
+                       double cvar_alpha) {
+  if (costs.empty())
+    return 0.0;
+  switch (aggregation) {
+    case Aggregation::kMean: {
+      double sum = 0.0;
+      for (double c : costs)
+        sum += c;
+      return sum / static_cast<double>(costs.size());
+    }
+    case Aggregation::kWorst:
+      return *std::max_element(costs.begin(), costs.end());
+    case Aggregation::kCvar: {
+      std::vector<double> sorted = costs;
+      std::sort(sorted.begin(), sorted.end(), std::greater<double>());
+      const auto tail = static_cast<std::size_t>(
+          std::max(1.0, std::ceil(cvar_alpha * static_cast<double>(sorted.size()) - 1e-12)));
+      double sum = 0.0;
+      for (std::size_t i = 0; i < tail && i < sorted.size(); ++i)
+        sum += sorted[i];
+      return sum / static_cast<double>(std::min(tail, sorted.size()));
+    }
+  }
+  return 0.0;
 }
 
 TuningOutcome tune(const TuningProblem& problem) {
@@ -92,6 +151,18 @@ TuningOutcome tune(const TuningProblem& problem) {
   const std::string why = scenario.validate(*problem.plant);
   if (!why.empty())
     throw std::invalid_argument("scenario." + why);
+  for (const TuningCase& c : problem.variations) {
+    if (!c.plant)
+      throw std::invalid_argument("tuning.scenarios." + c.name + ": plant missing");
+    design::Scenario v = c.scenario;
+    v.sample_time = problem.spec.base.sample_time;
+    const std::string bad = v.validate(*c.plant);
+    if (!bad.empty())
+      throw std::invalid_argument("tuning.scenarios." + c.name + "." + bad);
+  }
+  if (!(problem.cvar_alpha > 0.0 && problem.cvar_alpha <= 1.0)) {
+    throw std::invalid_argument("tuning.scenarios.cvar_alpha: must lie in (0, 1]");
+  }
   if (problem.spec.base.order != problem.plant->state_dimension()) {
     throw std::invalid_argument("controller.order: must equal the plant's state dimension");
   }

@@ -36,22 +36,47 @@ const std::vector<std::string>& tunable_names();
 double tunable_value(const design::GpRobustFnnSpec& spec, const std::string& name);
 void set_tunable(design::GpRobustFnnSpec& spec, const std::string& name, double value);
 
-struct TuningProblem {
+/// A further scenario the candidate is priced on (e.g. a plant with +-20 % masses).
+struct TuningCase {
+  std::string name;
   std::shared_ptr<const design::Plant> plant;
-  design::Scenario scenario;  ///< sample_time is taken from spec.base.sample_time
+  design::Scenario scenario;
+};
+
+/// How the costs of the nominal case and the variations combine into the tuning cost.
+enum class Aggregation {
+  kMean,   ///< average over the cases
+  kWorst,  ///< the largest
+  kCvar,   ///< conditional value at risk: the mean of the worst ceil(alpha N) cases
+};
+
+struct TuningProblem {
+  std::shared_ptr<const design::Plant> plant;  ///< the nominal case (the one a replay shows)
+  design::Scenario scenario;                   ///< sample_time is taken from spec.base.sample_time
+  std::vector<TuningCase> variations;
+  Aggregation aggregation = Aggregation::kMean;
+  double cvar_alpha = 0.25;
+  /// Cases are simulated on this many threads; the result does not depend on it.
+  int threads = 1;
   design::GpRobustFnnSpec spec;
   std::vector<TunableParameter> parameters;
   CostWeights weights;
   SearchOptions search;
 };
 
+/// The aggregate of per-case costs (in case order).
+double aggregate_costs(const std::vector<double>& costs, Aggregation aggregation,
+                       double cvar_alpha);
+
 struct Evaluation {
   bool valid = false;  ///< false when the candidate could not be designed
   std::string failure;
-  double cost = 0.0;
+  double cost = 0.0;          ///< the aggregate over all cases (what the optimiser minimises)
+  double nominal_cost = 0.0;  ///< the nominal case alone (what a replay of the frozen file prices)
+  std::vector<double> case_costs;  ///< nominal first, then the variations in order
   design::GpRobustFnnDesign design;
-  design::Metrics metrics;
-  design::Trace trace;  ///< filled only when asked for
+  design::Metrics metrics;  ///< of the nominal case
+  design::Trace trace;      ///< of the nominal case, filled only when asked for
 };
 
 /// Designs the controller for `values` (in the order of problem.parameters), simulates it and
