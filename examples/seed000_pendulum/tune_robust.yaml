@@ -49,7 +49,7 @@ tuning:
   algorithm: LN_BOBYQA
   max_evaluations: 60
   seed: 1
-  cost: {ise_weight: 1.0e4, effort_weight: 1.0e-3}
+  cost: {ise_weight: 1.0e4, effort_weight: 1.0e-3, max_gain_floor_fraction: 0.01}   # b_hat off its floor
   parameters:
     - {name: pole_rate, min: 0.5, max: 10.0, scale: log}
     - {name: switching_gain, min: 0.5, max: 40.0, scale: log}

@@ -43,3 +43,38 @@ TEST(ScenarioSet, SameResultWithOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace afc::cli
+
+namespace afc::cli {
+namespace {
+
+TEST(CostConstraints, ViolationsRankBetweenFeasibleAndDivergedRuns) {
+  design::Scenario s;
+  s.duration = 10.0;
+  s.sample_time = 1e-3;
+  tuning::CostWeights w;
+  w.ise = 1.0;
+  w.max_abs_u = 50.0;
+  w.max_gain_floor_fraction = 0.01;
+  design::Metrics ok;
+  ok.ise = 2.0;
+  ok.simulated_time = 10.0;
+  ok.max_abs_u = 40.0;
+  const double feasible = tuning::price(ok, s, w);
+  EXPECT_EQ(feasible, 2.0);
+  design::Metrics loud = ok, louder = ok, floored = ok, diverged = ok;
+  loud.max_abs_u = 60.0;
+  louder.max_abs_u = 200.0;
+  floored.gain_floor_samples = 5000;  // half of the 10 000 samples
+  diverged.diverged = true;
+  diverged.simulated_time = 9.99;
+  const double a = tuning::price(loud, s, w), b = tuning::price(louder, s, w), c = tuning::price(floored, s, w);
+  const double d = tuning::price(diverged, s, w);
+  EXPECT_GT(a, 0.5 * w.divergence_penalty);
+  EXPECT_LT(a, b);          // a larger violation costs more
+  EXPECT_LT(b, w.divergence_penalty);
+  EXPECT_LT(c, w.divergence_penalty);
+  EXPECT_GT(d, w.divergence_penalty);  // diverging is worse than any violation
+}
+
+}  // namespace
+}  // namespace afc::cli

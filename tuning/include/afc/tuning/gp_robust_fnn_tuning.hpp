@@ -1,6 +1,7 @@
 // Autotuning of the seed-000 controller on a simulated scenario.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,13 +14,18 @@
 
 namespace afc::tuning {
 
-/// cost = ise * ISE + effort * (int u^2 dt) / duration; a diverged run or an invalid candidate
-/// costs divergence_penalty * (2 - fraction of the duration survived), so a run that lasts longer
-/// is still ranked better, and any finished run beats any diverged one.
+/// cost = ise * ISE + effort * (int u^2 dt) / duration for a feasible run. Hard constraints are
+/// max |u| <= max_abs_u and (samples with b_hat at its floor) / samples <= max_gain_floor_fraction;
+/// a run that breaks one costs divergence_penalty * (1 + v / (1 + v)) / 2 with v the relative
+/// violation, so it ranks behind every feasible run and still has a slope towards feasibility.
+/// A diverged run or an invalid candidate costs divergence_penalty * (2 - fraction of the duration
+/// survived): behind every finished run, and better the longer it lasted.
 struct CostWeights {
   double ise = 1.0;
   double effort = 0.0;
   double divergence_penalty = 1e6;
+  double max_abs_u = std::numeric_limits<double>::infinity();
+  double max_gain_floor_fraction = 1.0;
 };
 
 /// The quantities a tuning run may move (names used in configs):
