@@ -156,7 +156,8 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
   Eigen::MatrixXd x = solve_for(q);
   double residual = residual_of(x);
-  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold; ++step) {
+  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
+       ++step) {
     // The error D = X* - X solves the same equation with Q replaced by the residual.
     const Eigen::MatrixXd candidate = x + solve_for(residual_matrix(x));
     const double candidate_residual = residual_of(candidate);
@@ -196,6 +197,92 @@ double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixX
 LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                          const LyapunovOptions& options) {
   return solve(Kind::kContinuous, a, q, options);
+}
+
+double sylvester_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                          const Eigen::MatrixXd& c, const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd r = a * x + x * b - c;
+  const double scale = (a.norm() + b.norm()) * x.norm() + c.norm();
+  return scale > 0.0 ? r.norm() / scale : r.norm();
+}
+
+LyapunovResult solve_sylvester(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                               const Eigen::MatrixXd& c, const LyapunovOptions& options) {
+  LyapunovResult result;
+  const Eigen::Index n = a.rows(), m = b.rows();
+  if (n == 0 || a.cols() != n || m == 0 || b.cols() != m) {
+    result.reason = "A and B must be square and non-empty";
+    return result;
+  }
+  if (c.rows() != n || c.cols() != m) {
+    result.reason =
+        "C must be " + std::to_string(n) + "x" + std::to_string(m) + " (rows of A, columns of B)";
+    return result;
+  }
+  if (!a.allFinite() || !b.allFinite() || !c.allFinite()) {
+    result.reason = "A, B and C must be finite (found NaN or Inf)";
+    return result;
+  }
+  const RealSchurForm fa = detail::real_schur(a), fb = detail::real_schur(b);
+  if (!fa.ok || !fb.ok) {
+    result.reason = "a real Schur decomposition did not converge";
+    return result;
+  }
+  result.eigenvalue_gap = std::numeric_limits<double>::infinity();
+  for (const auto& la : fa.eigenvalues)
+    for (const auto& lb : fb.eigenvalues)
+      result.eigenvalue_gap = std::min(result.eigenvalue_gap, std::abs(la + lb));
+  result.spectral_abscissa = std::numeric_limits<double>::quiet_NaN();  // not meaningful here
+  if (result.eigenvalue_gap <=
+      options.singularity_tolerance * std::max(a.norm() + b.norm(), 1e-300)) {
+    result.status = SolveStatus::kSingular;
+    result.reason = "A and -B share an eigenvalue (gap " + std::to_string(result.eigenvalue_gap) +
+                    "): the Sylvester equation has no unique solution";
+    return result;
+  }
+  // With X = U Y V^T: S Y + Y T = U^T C V, S and T quasi-upper-triangular. Row blocks of Y are
+  // solved from the bottom up, column blocks from the left, so every coupling term is known.
+  auto solve_for = [&](const Eigen::MatrixXd& rhs_c) {
+    const Eigen::MatrixXd ct = fa.u.transpose() * rhs_c * fb.u;
+    const Eigen::MatrixXd& s_t = fa.t;
+    const Eigen::MatrixXd& t_t = fb.t;
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, m);
+    for (std::size_t bk = fa.blocks.size(); bk-- > 0;) {
+      const Eigen::Index sk = fa.blocks[bk].start, p = fa.blocks[bk].size, after = sk + p;
+      for (std::size_t bl = 0; bl < fb.blocks.size(); ++bl) {
+        const Eigen::Index sl = fb.blocks[bl].start, q = fb.blocks[bl].size;
+        Eigen::MatrixXd rhs = ct.block(sk, sl, p, q);
+        if (after < n)
+          rhs.noalias() -= s_t.block(sk, after, p, n - after) * y.block(after, sl, n - after, q);
+        if (sl > 0)
+          rhs.noalias() -= y.block(sk, 0, p, sl) * t_t.block(0, sl, sl, q);
+        y.block(sk, sl, p, q) =
+            solve_block(sylvester_operator(s_t.block(sk, sk, p, p), t_t.block(sl, sl, q, q)), rhs);
+      }
+    }
+    return Eigen::MatrixXd(fa.u * y * fb.u.transpose());
+  };
+  Eigen::MatrixXd x = solve_for(c);
+  double residual = sylvester_residual(a, b, c, x);
+  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
+       ++step) {
+    const Eigen::MatrixXd candidate = x + solve_for(c - a * x - x * b);
+    const double candidate_residual = sylvester_residual(a, b, c, candidate);
+    if (!(candidate_residual < residual))
+      break;
+    x = candidate;
+    residual = candidate_residual;
+    result.refinement_steps = step + 1;
+  }
+  if (!x.allFinite()) {
+    result.status = SolveStatus::kSingular;
+    result.reason = "the solution overflowed (the equation is too ill-conditioned)";
+    return result;
+  }
+  result.status = SolveStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
 }
 
 LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,

@@ -212,3 +212,48 @@ TEST(DiscreteLyapunov, ReportsSingularProblems) {
 
 }  // namespace
 }  // namespace afc::design
+
+namespace afc::design {
+namespace {
+
+TEST(Sylvester, DiagonalClosedFormAndRandomProblems) {
+  // A = diag(a), B = diag(b): X_ij = C_ij / (a_i + b_j).
+  const Eigen::Vector3d a(1.0, -2.0, 0.5);
+  const Eigen::Vector2d b(3.0, 0.25);
+  Eigen::MatrixXd c(3, 2);
+  c << 1, 2, 3, 4, 5, 6;
+  const LyapunovResult r = solve_sylvester(a.asDiagonal(), b.asDiagonal(), c);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 2; ++j)
+      EXPECT_NEAR(r.x(i, j), c(i, j) / (a[i] + b[j]), 1e-14);
+  for (int n : {5, 20, 60}) {
+    std::mt19937 rng(static_cast<unsigned>(n));
+    const Eigen::MatrixXd aa = test::random_hurwitz(n, rng, 0.5),
+                          bb = test::random_hurwitz(n / 2 + 1, rng, 0.5);
+    const Eigen::MatrixXd cc = test::random_matrix(n, n / 2 + 1, rng);
+    const LyapunovResult s = solve_sylvester(aa, bb, cc);
+    ASSERT_TRUE(s.ok()) << s.reason;
+    EXPECT_LT(sylvester_residual(aa, bb, cc, s.x), 1e-14) << n;
+  }
+}
+
+TEST(Sylvester, AgreesWithLyapunovAndReportsSingularity) {
+  std::mt19937 rng(3);
+  const Eigen::MatrixXd a = test::random_hurwitz(8, rng, 0.5), m = test::random_matrix(8, 8, rng);
+  const Eigen::MatrixXd q = m * m.transpose();
+  const LyapunovResult lyap = solve_continuous_lyapunov(a, q);
+  const LyapunovResult syl = solve_sylvester(a.transpose(), a, -q);  // A^T X + X A = -Q
+  ASSERT_TRUE(lyap.ok() && syl.ok());
+  EXPECT_LT((lyap.x - syl.x).norm() / lyap.x.norm(), 1e-13);
+  const LyapunovResult singular = solve_sylvester(
+      Eigen::Matrix2d::Identity(), -Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Ones());
+  EXPECT_EQ(singular.status, SolveStatus::kSingular);
+  EXPECT_EQ(solve_sylvester(Eigen::Matrix2d::Identity(), Eigen::Matrix3d::Identity(),
+                            Eigen::Matrix2d::Ones())
+                .status,
+            SolveStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace afc::design

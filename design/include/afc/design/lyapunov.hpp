@@ -57,6 +57,15 @@ double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::Matri
 LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                        const LyapunovOptions& options = {});
 
+/// Sylvester equation A X + X B = C (A n x n, B m x m, C n x m) by Bartels-Stewart on the real
+/// Schur forms of A and B, with refinement. Singular when A and -B share an eigenvalue; the
+/// eigenvalue gap is min |lambda_i(A) + mu_j(B)| and `spectral_abscissa` is not set (NaN).
+LyapunovResult solve_sylvester(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                               const Eigen::MatrixXd& c, const LyapunovOptions& options = {});
+/// ||A X + X B - C||_F / ((||A||_F + ||B||_F) ||X||_F + ||C||_F)
+double sylvester_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                          const Eigen::MatrixXd& c, const Eigen::MatrixXd& x);
+
 /// ||A^T X A - X + Q||_F / ((||A||_F^2 + 1) ||X||_F + ||Q||_F)
 double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                   const Eigen::MatrixXd& x);
