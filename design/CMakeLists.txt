@@ -12,7 +12,8 @@ add_library(afc_design STATIC
   src/real_schur.cpp
   src/robots.cpp
   src/riccati.cpp
-  src/scenario.cpp)
+  src/scenario.cpp
+  src/spr.cpp)
 add_library(afc::design ALIAS afc_design)
 target_include_directories(afc_design PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(afc_design PUBLIC afc_runtime afc_runtime_io afc_lmi PRIVATE LAPACK::LAPACK)

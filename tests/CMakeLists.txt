@@ -27,6 +27,7 @@ afc_add_test_suite(design_tests LABEL unit
           design/parameter_drift_test.cpp design/simulator_test.cpp design/riccati_test.cpp
           design/hinf_norm_test.cpp design/plants_test.cpp
           design/seed004_closed_loop_test.cpp design/seed003_closed_loop_test.cpp
+          design/spr_test.cpp
   LIBS afc_design)
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
