@@ -1,5 +1,6 @@
 // afc: design, tune, freeze and run adaptive fuzzy(-neural) controllers.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 
 #include "afc/io/atomic_file.hpp"
@@ -25,6 +26,27 @@ int run_simulate(const std::string& params, const std::string& trace_path) {
     std::cout << "wrote " << trace_path << "\n";
   }
   return replay.result.metrics.diverged ? afc::cli::kExitFailure : afc::cli::kExitOk;
+}
+
+// Loading is the verification (checksum, schema, ranges, recomputed certificate); this prints what
+// was checked, with the recomputed figures.
+int run_verify(const std::string& params) {
+  const afc::io::FrozenFile f = afc::io::load_frozen_file(params);
+  const auto& c = f.controller;
+  const double residual = afc::io::lyapunov_relative_residual(c.kappa, c.lyapunov_p, c.lyapunov_q);
+  std::printf("%s: ok\n", params.c_str());
+  std::printf("  format: afc-params version %d, scheme %s\n", afc::io::kFrozenVersion,
+              f.scheme.c_str());
+  std::printf("  checksum: %s (matches the contents)\n",
+              afc::io::to_json(f)["checksum"].get<std::string>().c_str());
+  std::printf("  dimensions: order %d, %zu inputs, %zu rules, sample time %.17g s\n", c.order,
+              c.partitions.size(), c.rule_count(), c.sample_time);
+  std::printf(
+      "  certificate (recomputed): P and Q symmetric positive definite, relative residual of\n"
+      "    Lambda^T P + P Lambda + Q = 0: %.3e (stored %.3e), lambda_min(P) stored %.6g\n",
+      residual, f.certificate.relative_residual, f.certificate.p_min_eigenvalue);
+  std::printf("  initial consequents inside zeta * m_theta: yes (zeta = %g)\n", c.zeta);
+  return afc::cli::kExitOk;
 }
 
 int run_export(const std::string& params, const std::string& format, const std::string& out,
@@ -88,6 +110,14 @@ int main(int argc, char** argv) {
   solve->add_option("equation", equation, "lyap, dlyap, care or dare")->required();
   solve->add_option("problem", problem, "the problem file (JSON)")->required();
 
+  std::string verify_params;
+  CLI::App* verify = app.add_subcommand(
+      "verify",
+      "Re-check a frozen file: checksum, schema, dimensions, ranges, and the Lyapunov certificate\n"
+      "recomputed from P, Q and kappa. Exit code 0 when sound, 2 with the reason otherwise.\n"
+      "Example: afc verify out/params.afc.json");
+  verify->add_option("params", verify_params, "frozen parameter file (*.afc.json)")->required();
+
   std::string export_params, export_format = "cpp-header", export_out,
                              export_name = "afc_frozen_controller";
   CLI::App* exporter = app.add_subcommand(
@@ -115,6 +145,8 @@ int main(int argc, char** argv) {
       return run_simulate(params, trace);
     if (*solve)
       return afc::cli::run_solve(equation, problem, std::cout, std::cerr);
+    if (*verify)
+      return run_verify(verify_params);
     if (*exporter)
       return run_export(export_params, export_format, export_out, export_name);
   } catch (const afc::io::InputError& e) {

@@ -67,10 +67,11 @@ TEST(CostConstraints, ViolationsRankBetweenFeasibleAndDivergedRuns) {
   floored.gain_floor_samples = 5000;  // half of the 10 000 samples
   diverged.diverged = true;
   diverged.simulated_time = 9.99;
-  const double a = tuning::price(loud, s, w), b = tuning::price(louder, s, w), c = tuning::price(floored, s, w);
+  const double a = tuning::price(loud, s, w), b = tuning::price(louder, s, w),
+               c = tuning::price(floored, s, w);
   const double d = tuning::price(diverged, s, w);
   EXPECT_GT(a, 0.5 * w.divergence_penalty);
-  EXPECT_LT(a, b);          // a larger violation costs more
+  EXPECT_LT(a, b);  // a larger violation costs more
   EXPECT_LT(b, w.divergence_penalty);
   EXPECT_LT(c, w.divergence_penalty);
   EXPECT_GT(d, w.divergence_penalty);  // diverging is worse than any violation

@@ -44,6 +44,10 @@ TEST(TuneReplay, EditingOneDigitMakesLoadingFailOnTheChecksum) {
   std::ostringstream log;
   const TuneRun run =
       tune_to_directory(test::source_path("tests/data/quick_tune.yaml"), dir.path().string(), log);
+  const test::CommandResult sound = test::run_afc("verify '" + run.params_path + "'", dir);
+  EXPECT_EQ(sound.exit_code, 0) << sound.err;
+  EXPECT_NE(sound.out.find(": ok"), std::string::npos);
+  EXPECT_NE(sound.out.find("certificate (recomputed)"), std::string::npos);
   std::string text = test::read_text(run.params_path);
   const std::size_t at = text.find("\"switching_gain\": ");
   ASSERT_NE(at, std::string::npos);
@@ -56,6 +60,9 @@ TEST(TuneReplay, EditingOneDigitMakesLoadingFailOnTheChecksum) {
   EXPECT_NE(r.err.find("error: " + run.params_path + ": checksum: mismatch"), std::string::npos)
       << r.err;
   EXPECT_TRUE(r.out.empty());
+  const test::CommandResult verify = test::run_afc("verify '" + run.params_path + "'", dir);
+  EXPECT_EQ(verify.exit_code, 2);
+  EXPECT_NE(verify.err.find("checksum: mismatch"), std::string::npos) << verify.err;
 }
 
 TEST(TuneReplay, DefaultExampleThroughTheBinaryAsReadmeRunsIt) {
