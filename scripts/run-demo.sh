@@ -6,4 +6,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh" afc
 export OPENBLAS_NUM_THREADS=1
-"${AFC_BUILD_DIR:-$root/build}/cli/afc" tune "$root/examples/seed000_pendulum/tune.yaml" --out "${1:-$root/out}"
+"${AFC_BUILD_DIR:-$root/build}/cli/afc" tune "$root/examples/seed000_pendulum/tune.yaml" --out "${1:-$root/out}" --plots

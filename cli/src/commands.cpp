@@ -10,6 +10,7 @@
 #include "afc/io/input_error.hpp"
 #include "afc/io/json_field.hpp"
 #include "config.hpp"
+#include "plots.hpp"
 
 #ifndef AFC_VERSION
 #define AFC_VERSION "unknown"
@@ -115,7 +116,7 @@ std::string format_metrics(const design::Metrics& m, double cost) {
 }
 
 TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
-                          std::ostream& log) {
+                          std::ostream& log, bool plots) {
   const TuneConfig config = load_tune_config(config_path);
   TuneRun run;
   try {
@@ -170,6 +171,15 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   const std::string summary = summary_text(config, o);
   io::write_file_atomically((std::filesystem::path(out_dir) / "summary.txt").string(), summary);
   io::save_frozen_file(run.params_path, f);
+  if (plots) {
+    std::vector<double> bounds;
+    for (Eigen::Index k = 0; k < f.controller.radii.size(); ++k)
+      bounds.push_back(f.controller.zeta * f.controller.radii[k]);
+    for (const auto& path : write_plots((std::filesystem::path(out_dir) / "trace.csv").string(),
+                                        out_dir, o.best.trace.columns, bounds, config.name)) {
+      log << "wrote " << path << "\n";
+    }
+  }
   log << summary;
   log << "wrote " << run.params_path << " (and trace.csv, convergence.csv, summary.txt)\n";
   return run;

@@ -23,7 +23,7 @@ struct TuneRun {
 /// DIR/trace.csv (best run), DIR/convergence.csv and DIR/summary.txt, each atomically. Nothing is
 /// written when the config is bad or the tuning fails. Throws io::InputError for bad input.
 TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
-                          std::ostream& log);
+                          std::ostream& log, bool plots = false);
 
 struct Replay {
   io::FrozenFile frozen;

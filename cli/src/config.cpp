@@ -271,17 +271,20 @@ nlohmann::json scenario_to_json(const design::Scenario& s) {
 }
 
 tuning::CostWeights read_cost(const JsonField& f) {
-  f.require_only({"ise_weight", "effort_weight", "divergence_penalty", "max_abs_u", "max_gain_floor_fraction"});
+  f.require_only({"ise_weight", "effort_weight", "divergence_penalty", "max_abs_u",
+                  "max_gain_floor_fraction"});
   tuning::CostWeights w;
   w.ise = f.at("ise_weight").number_at_least(0.0);
   if (auto e = f.find("effort_weight"))
     w.effort = e->number_at_least(0.0);
   if (auto p = f.find("divergence_penalty"))
     w.divergence_penalty = p->positive();
-  if (auto u = f.find("max_abs_u")) w.max_abs_u = u->positive();
+  if (auto u = f.find("max_abs_u"))
+    w.max_abs_u = u->positive();
   if (auto g = f.find("max_gain_floor_fraction")) {
     w.max_gain_floor_fraction = g->number_at_least(0.0);
-    if (w.max_gain_floor_fraction > 1.0) g->fail("must lie in [0, 1]");
+    if (w.max_gain_floor_fraction > 1.0)
+      g->fail("must lie in [0, 1]");
   }
   return w;
 }
@@ -291,7 +294,8 @@ nlohmann::json cost_to_json(const tuning::CostWeights& w) {
                       {"effort_weight", w.effort},
                       {"divergence_penalty", w.divergence_penalty},
                       {"max_gain_floor_fraction", w.max_gain_floor_fraction}};
-  if (std::isfinite(w.max_abs_u)) j["max_abs_u"] = w.max_abs_u;
+  if (std::isfinite(w.max_abs_u))
+    j["max_abs_u"] = w.max_abs_u;
   return j;
 }
 

@@ -11,8 +11,8 @@
 
 namespace {
 
-int run_tune(const std::string& config, const std::string& out) {
-  afc::cli::tune_to_directory(config, out, std::cout);
+int run_tune(const std::string& config, const std::string& out, bool plots) {
+  afc::cli::tune_to_directory(config, out, std::cout, plots);
   return afc::cli::kExitOk;
 }
 
@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
       "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
   tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();
   tune->add_option("--out", out, "output directory (created if missing)");
+  bool plots = false;
+  tune->add_flag("--plots", plots,
+                 "also draw tracking.png, error.png, control.png, parameters.png (gnuplot)");
 
   std::string params, trace;
   CLI::App* simulate = app.add_subcommand(
@@ -140,7 +143,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*tune)
-      return run_tune(config, out);
+      return run_tune(config, out, plots);
     if (*simulate)
       return run_simulate(params, trace);
     if (*solve)

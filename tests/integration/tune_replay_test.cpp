@@ -12,10 +12,13 @@ namespace {
 TEST(TuneReplay, ReplayOfTheFrozenFileReproducesTheTunedRunExactly) {
   test::ScratchDir dir("replay");
   std::ostringstream log;
-  const TuneRun run =
-      tune_to_directory(test::source_path("tests/data/quick_tune.yaml"), dir.path().string(), log);
+  const TuneRun run = tune_to_directory(test::source_path("tests/data/quick_tune.yaml"),
+                                        dir.path().string(), log, /*plots=*/true);
   for (const char* name : {"params.afc.json", "trace.csv", "convergence.csv", "summary.txt"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / name)) << name;
+  }
+  for (const char* name : {"tracking.png", "error.png", "control.png", "parameters.png"}) {
+    EXPECT_EQ(test::read_text(dir.path() / name).substr(0, 4), "\x89PNG") << name;
   }
   EXPECT_LE(run.outcome.best.cost, run.outcome.initial.cost);
   EXPECT_EQ(run.outcome.search.evaluations, 8);
