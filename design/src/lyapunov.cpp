@@ -93,6 +93,33 @@ Eigen::MatrixXd solve_discrete_schur(const RealSchurForm& f, const Eigen::Matrix
   return 0.5 * (y + y.transpose());
 }
 
+// Iterative refinement shared by the Schur-based solvers: X <- X + correction(X) while the relative
+// residual is above the threshold and keeps falling; then the final checks and the result.
+template <typename Residual, typename Correction>
+LyapunovResult refined(Eigen::MatrixXd x, const Residual& residual_of, const Correction& correction,
+                       const LyapunovOptions& options, LyapunovResult result) {
+  double residual = residual_of(x);
+  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
+       ++step) {
+    const Eigen::MatrixXd candidate = x + correction(x);
+    const double candidate_residual = residual_of(candidate);
+    if (!(candidate_residual < residual))
+      break;
+    x = candidate;
+    residual = candidate_residual;
+    result.refinement_steps = step + 1;
+  }
+  if (!x.allFinite()) {
+    result.status = SolveStatus::kSingular;
+    result.reason = "the solution overflowed (the equation is too ill-conditioned)";
+    return result;
+  }
+  result.status = SolveStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
+}
+
 enum class Kind { kContinuous, kDiscrete };
 
 LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
@@ -154,28 +181,11 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     return 0.5 * (r + r.transpose());
   };
 
-  Eigen::MatrixXd x = solve_for(q);
-  double residual = residual_of(x);
-  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
-       ++step) {
-    // The error D = X* - X solves the same equation with Q replaced by the residual.
-    const Eigen::MatrixXd candidate = x + solve_for(residual_matrix(x));
-    const double candidate_residual = residual_of(candidate);
-    if (!(candidate_residual < residual))
-      break;
-    x = candidate;
-    residual = candidate_residual;
-    result.refinement_steps = step + 1;
-  }
-  if (!x.allFinite()) {
-    result.status = SolveStatus::kSingular;
-    result.reason = "the solution overflowed (the equation is too ill-conditioned)";
-    return result;
-  }
-  result.status = SolveStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  // The error D = X* - X solves the same equation with Q replaced by the residual.
+  return refined(
+      solve_for(q), residual_of,
+      [&](const Eigen::MatrixXd& x) { return solve_for(residual_matrix(x)); }, options,
+      std::move(result));
 }
 
 }  // namespace
@@ -262,27 +272,10 @@ LyapunovResult solve_sylvester(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
     }
     return Eigen::MatrixXd(fa.u * y * fb.u.transpose());
   };
-  Eigen::MatrixXd x = solve_for(c);
-  double residual = sylvester_residual(a, b, c, x);
-  for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
-       ++step) {
-    const Eigen::MatrixXd candidate = x + solve_for(c - a * x - x * b);
-    const double candidate_residual = sylvester_residual(a, b, c, candidate);
-    if (!(candidate_residual < residual))
-      break;
-    x = candidate;
-    residual = candidate_residual;
-    result.refinement_steps = step + 1;
-  }
-  if (!x.allFinite()) {
-    result.status = SolveStatus::kSingular;
-    result.reason = "the solution overflowed (the equation is too ill-conditioned)";
-    return result;
-  }
-  result.status = SolveStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  return refined(
+      solve_for(c), [&](const Eigen::MatrixXd& x) { return sylvester_residual(a, b, c, x); },
+      [&](const Eigen::MatrixXd& x) { return solve_for(c - a * x - x * b); }, options,
+      std::move(result));
 }
 
 LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
