@@ -272,7 +272,7 @@ nlohmann::json scenario_to_json(const design::Scenario& s) {
 
 tuning::CostWeights read_cost(const JsonField& f) {
   f.require_only({"ise_weight", "effort_weight", "divergence_penalty", "max_abs_u",
-                  "max_gain_floor_fraction"});
+                  "max_gain_floor_fraction", "min_p_eigenvalue"});
   tuning::CostWeights w;
   w.ise = f.at("ise_weight").number_at_least(0.0);
   if (auto e = f.find("effort_weight"))
@@ -281,6 +281,8 @@ tuning::CostWeights read_cost(const JsonField& f) {
     w.divergence_penalty = p->positive();
   if (auto u = f.find("max_abs_u"))
     w.max_abs_u = u->positive();
+  if (auto m = f.find("min_p_eigenvalue"))
+    w.min_p_eigenvalue = m->number_at_least(0.0);
   if (auto g = f.find("max_gain_floor_fraction")) {
     w.max_gain_floor_fraction = g->number_at_least(0.0);
     if (w.max_gain_floor_fraction > 1.0)
@@ -293,7 +295,8 @@ nlohmann::json cost_to_json(const tuning::CostWeights& w) {
   nlohmann::json j = {{"ise_weight", w.ise},
                       {"effort_weight", w.effort},
                       {"divergence_penalty", w.divergence_penalty},
-                      {"max_gain_floor_fraction", w.max_gain_floor_fraction}};
+                      {"max_gain_floor_fraction", w.max_gain_floor_fraction},
+                      {"min_p_eigenvalue", w.min_p_eigenvalue}};
   if (std::isfinite(w.max_abs_u))
     j["max_abs_u"] = w.max_abs_u;
   return j;

@@ -176,6 +176,31 @@ PdcResult pdc_synthesis_relaxed(const std::vector<Eigen::MatrixXd>& a,
   return pdc_core(a, b, true, simultaneous_rules);
 }
 
+RiccatiInequalityResult hinf_riccati_inequality(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                                const Eigen::MatrixXd& c, double gamma,
+                                                double margin) {
+  const Eigen::Index n = a.rows(), m = b.cols();
+  if (a.cols() != n || b.rows() != n || c.cols() != n)
+    throw std::invalid_argument("H-infinity inequality: sizes");
+  if (!(gamma > 0.0))
+    throw std::invalid_argument("H-infinity inequality: gamma must be > 0");
+  Problem problem;
+  const Expression x = problem.symmetric(static_cast<int>(n), "X");
+  problem.require_positive(x, margin, "X > 0");
+  const Expression lmi = Expression::block({
+      {a.transpose() * x + x * a + Expression(c.transpose() * c), x * b},
+      {b.transpose() * x,
+       Expression(Eigen::MatrixXd(-gamma * gamma * Eigen::MatrixXd::Identity(m, m)))},
+  });
+  problem.require_negative(lmi, margin, "Riccati inequality (Schur form)");
+  RiccatiInequalityResult out;
+  out.solution = problem.solve();
+  out.feasible = out.solution.ok();
+  if (out.feasible)
+    out.x = value_of(x, out.solution);
+  return out;
+}
+
 ObserverLmiResult observer_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
                                 double decay_rate) {
   const Eigen::Index n = a.rows(), p = c.rows();

@@ -79,3 +79,25 @@ TEST(CostConstraints, ViolationsRankBetweenFeasibleAndDivergedRuns) {
 
 }  // namespace
 }  // namespace afc::cli
+
+namespace afc::cli {
+namespace {
+
+TEST(CostConstraints, CertificateMarginRulesOutWeakCandidates) {
+  test::ScratchDir dir("margin");
+  const TuneConfig config = load_tune_config(test::source_path("tests/data/quick_tune.yaml"));
+  tuning::TuningProblem problem = config.problem;
+  const std::vector<double> start = {1.0, 20.0, 10.0, 0.0, 10.0};  // the config's own values
+  const tuning::Evaluation free = tuning::evaluate(problem, start);
+  ASSERT_TRUE(free.valid);
+  const double margin = free.design.certificate.p_min_eigenvalue;
+  problem.weights.min_p_eigenvalue = 0.5 * margin;
+  EXPECT_EQ(tuning::evaluate(problem, start).cost, free.cost);  // satisfied: unchanged
+  problem.weights.min_p_eigenvalue = 2.0 * margin;
+  const tuning::Evaluation weak = tuning::evaluate(problem, start);
+  EXPECT_GE(weak.cost, 0.5 * problem.weights.divergence_penalty);
+  EXPECT_EQ(weak.nominal_cost, free.nominal_cost);  // the replayable price is the run's own
+}
+
+}  // namespace
+}  // namespace afc::cli

@@ -175,3 +175,29 @@ TEST(ControlLmis, RelaxedPdcIsAtLeastAsFeasibleAsTheBasicConditions) {
 
 }  // namespace
 }  // namespace afc::lmi
+
+namespace afc::lmi {
+namespace {
+
+TEST(ControlLmis, HInfinityRiccatiInequalityIsFeasibleExactlyAboveTheNorm) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::MatrixXd a = test::random_hurwitz(3, rng, 0.5), b = test::random_matrix(3, 1, rng),
+                          c = test::random_matrix(1, 3, rng);
+    const double norm = design::hinf_norm(a, b, c, Eigen::MatrixXd::Zero(1, 1)).norm;
+    const RiccatiInequalityResult above = hinf_riccati_inequality(a, b, c, 1.05 * norm);
+    EXPECT_TRUE(above.feasible) << above.solution.reason;
+    if (above.feasible) {
+      // The Riccati expression itself is negative definite at the returned X.
+      const Eigen::MatrixXd x = above.x;
+      const Eigen::MatrixXd r = a.transpose() * x + x * a +
+                                x * b * b.transpose() * x / std::pow(1.05 * norm, 2) +
+                                c.transpose() * c;
+      EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(r).eigenvalues().maxCoeff(), 0.0);
+    }
+    EXPECT_FALSE(hinf_riccati_inequality(a, b, c, 0.95 * norm).feasible);
+  }
+}
+
+}  // namespace
+}  // namespace afc::lmi

@@ -59,13 +59,17 @@ double price(const design::Metrics& metrics, const design::Scenario& scenario,
     return weights.divergence_penalty * (2.0 - metrics.simulated_time / scenario.duration);
   }
   double violation = 0.0;
-  if (metrics.max_abs_u > weights.max_abs_u) violation += metrics.max_abs_u / weights.max_abs_u - 1.0;
-  const double samples = std::max(1.0, std::floor(metrics.simulated_time / scenario.sample_time + 1e-9));
+  if (metrics.max_abs_u > weights.max_abs_u)
+    violation += metrics.max_abs_u / weights.max_abs_u - 1.0;
+  const double samples =
+      std::max(1.0, std::floor(metrics.simulated_time / scenario.sample_time + 1e-9));
   const double floor_fraction = static_cast<double>(metrics.gain_floor_samples) / samples;
   if (floor_fraction > weights.max_gain_floor_fraction) {
-    violation += (floor_fraction - weights.max_gain_floor_fraction) / std::max(weights.max_gain_floor_fraction, 1e-3);
+    violation += (floor_fraction - weights.max_gain_floor_fraction) /
+                 std::max(weights.max_gain_floor_fraction, 1e-3);
   }
-  if (violation > 0.0) return 0.5 * weights.divergence_penalty * (1.0 + violation / (1.0 + violation));
+  if (violation > 0.0)
+    return 0.5 * weights.divergence_penalty * (1.0 + violation / (1.0 + violation));
   return weights.ise * metrics.ise + weights.effort * metrics.control_energy / scenario.duration;
 }
 
@@ -121,6 +125,12 @@ Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& val
   out.nominal_cost = costs[0];
   out.case_costs = costs;
   out.cost = aggregate_costs(costs, problem.aggregation, problem.cvar_alpha);
+  const double margin = out.design.certificate.p_min_eigenvalue,
+               wanted = problem.weights.min_p_eigenvalue;
+  if (wanted > 0.0 && margin < wanted) {
+    const double v = (wanted - margin) / wanted;
+    out.cost = std::max(out.cost, 0.5 * problem.weights.divergence_penalty * (1.0 + v / (1.0 + v)));
+  }
   return out;
 }
 

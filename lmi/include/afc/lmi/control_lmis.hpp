@@ -59,6 +59,21 @@ PdcResult pdc_synthesis(const std::vector<Eigen::MatrixXd>& a,
 PdcResult pdc_synthesis_relaxed(const std::vector<Eigen::MatrixXd>& a,
                                 const std::vector<Eigen::MatrixXd>& b, int simultaneous_rules);
 
+struct RiccatiInequalityResult {
+  Solution solution;
+  Eigen::MatrixXd x;
+  bool feasible = false;
+};
+
+/// Existence check for the H-infinity Riccati inequality
+///   A^T X + X A + X B B^T X / gamma^2 + C^T C < 0,  X > 0,
+/// through its Schur-complement LMI [A^T X + X A + C^T C, X B; B^T X, -gamma^2 I] <= -margin I with
+/// X >= margin I: feasible exactly when A is stable and ||C (sI - A)^{-1} B||_inf < gamma
+/// (strict bounded real lemma).
+RiccatiInequalityResult hinf_riccati_inequality(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                                const Eigen::MatrixXd& c, double gamma,
+                                                double margin = 1e-6);
+
 struct ObserverLmiResult {
   Solution solution;
   Eigen::MatrixXd gain;  ///< L: the error e = x - x_hat obeys e' = (A - L C) e

@@ -26,6 +26,9 @@ struct CostWeights {
   double divergence_penalty = 1e6;
   double max_abs_u = std::numeric_limits<double>::infinity();
   double max_gain_floor_fraction = 1.0;
+  /// Certificate margin: lambda_min(P) of the candidate's Lyapunov solution must be at least this
+  /// (a candidate below it is priced like a constraint violation; 0 = no constraint).
+  double min_p_eigenvalue = 0.0;
 };
 
 /// The quantities a tuning run may move (names used in configs):
