@@ -108,3 +108,43 @@ TEST(Seed004Adaptive, TracksOnThePaperScenarioAndRespectsTheBound) {
 
 }  // namespace
 }  // namespace afc::design
+
+#include "afc/design/plants/robots.hpp"
+#include "afc/runtime/schemes/pd_control.hpp"
+
+namespace afc::design {
+namespace {
+
+// PD plus gravity compensation drives a robot arm to any set-point (Takegaki & Arimoto 1981):
+// the seed-002 arm with gravity settles at q = (0.5, -0.3).
+struct GravityCompensation {
+  const UniformRodArm* arm;
+  void operator()(const double* x, const double*, double* out) const {
+    const Eigen::Vector2d g = arm->gravity_torque(x[0], x[2]);
+    out[0] = g[0];
+    out[1] = g[1];
+  }
+};
+
+TEST(PdBaseline, GravityCompensatedSetPointRegulation) {
+  const UniformRodArm arm({});
+  runtime::PdController<GravityCompensation> pd(Eigen::Vector2d(40, 20), Eigen::Vector2d(8, 3),
+                                                GravityCompensation{&arm});
+  Scenario s;
+  s.duration = 15.0;
+  s.plant_step = 1e-3;
+  s.sample_time = 1e-3;
+  s.initial_state = Eigen::Vector4d::Zero();
+  s.references = {Signal{Signal::Shape::kConstant, 0, 1, 0, 0.5},
+                  Signal{Signal::Shape::kConstant, 0, 1, 0, -0.3}};
+  s.transient = 12.0;
+  const Metrics m = simulate(arm, pd, s).metrics;
+  EXPECT_FALSE(m.diverged);
+  EXPECT_LT(m.max_error_after_transient, 1e-3);
+  // Without the gravity term the same gains leave a steady-state error.
+  runtime::PdController<> plain(Eigen::Vector2d(40, 20), Eigen::Vector2d(8, 3));
+  EXPECT_GT(simulate(arm, plain, s).metrics.max_error_after_transient, 1e-2);
+}
+
+}  // namespace
+}  // namespace afc::design

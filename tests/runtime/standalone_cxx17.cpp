@@ -32,3 +32,4 @@ template class afc::runtime::SimplifiedIntervalFnn<float>;
 template class afc::runtime::ErrorObserver<float>;
 template class afc::runtime::HInfinityDelayTerm<float>;
 #include "afc/runtime/schemes/hinf_tracking.hpp"
+#include "afc/runtime/schemes/pd_control.hpp"
