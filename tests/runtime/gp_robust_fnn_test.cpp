@@ -8,7 +8,16 @@
 #include <random>
 
 // Counts heap allocations at the C level, so that both operator new and Eigen's own allocator
-// (which calls malloc directly) are seen. glibc supports replacing malloc this way.
+// (which calls malloc directly) are seen. glibc supports replacing malloc this way. Under
+// AddressSanitizer the sanitizer owns malloc: the hook is compiled out and the counting tests are
+// skipped there (the plain build runs them).
+#if defined(__SANITIZE_ADDRESS__)
+#define AFC_COUNT_ALLOCATIONS 0
+namespace {
+std::atomic<long> g_allocations{0};
+}
+#else
+#define AFC_COUNT_ALLOCATIONS 1
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -33,6 +42,7 @@ extern "C" void* realloc(void* p, std::size_t size) {
 extern "C" void free(void* p) {
   __libc_free(p);
 }
+#endif
 
 namespace afc::runtime {
 
@@ -149,6 +159,7 @@ TEST(GpRobustFnn, ProjectionKeepsEveryBlockInsideZetaTimesRadiusUnderAnyInputs) 
 }
 
 TEST(GpRobustFnn, StepDoesNotAllocate) {
+  if (!AFC_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   for (NominalPoint policy :
        {NominalPoint::kAffine, NominalPoint::kPreviousSample, NominalPoint::kPreviousInput}) {
     GpRobustFnnParams p = grid_params();
@@ -203,6 +214,7 @@ struct DiagonalModel {
 };
 
 TEST(OtherSchemes, StepDoesNotAllocate) {
+  if (!AFC_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   MimoRegularisedFuzzyParams p;
   p.outputs = 2;
   const InputPartition mf{{-1.25, 0.0, 1.25}, {0.6, 0.6, 0.6}};
