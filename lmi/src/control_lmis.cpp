@@ -25,16 +25,20 @@ Eigen::MatrixXd value_of(const Expression& e, const Solution& s) {
 
 }  // namespace
 
-LyapunovLmiResult min_trace_lyapunov(const Eigen::MatrixXd& a, double decay_rate) {
-  if (a.rows() != a.cols() || a.rows() == 0)
-    throw std::invalid_argument("A must be square");
-  const Eigen::Index n = a.rows();
+namespace {
+
+// A common P >= I with A_i^T P + P A_i + 2 alpha P <= -I for every A_i, minimising tr P.
+LyapunovLmiResult common_lyapunov(const std::vector<Eigen::MatrixXd>& a, double decay_rate) {
+  const Eigen::Index n = a[0].rows();
   Problem problem;
   const Expression p = problem.symmetric(static_cast<int>(n), "P");
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
   problem.require_positive(p - Expression(identity), 0.0, "P >= I");
-  problem.require_negative(a.transpose() * p + p * a + 2.0 * decay_rate * p + Expression(identity),
-                           0.0, "A^T P + P A + 2 alpha P <= -I");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    problem.require_negative(
+        a[i].transpose() * p + p * a[i] + 2.0 * decay_rate * p + Expression(identity), 0.0,
+        a.size() == 1 ? "A^T P + P A + 2 alpha P <= -I" : "rule " + std::to_string(i));
+  }
   problem.minimize(trace_of(p));
   LyapunovLmiResult out;
   out.solution = problem.solve();
@@ -43,26 +47,23 @@ LyapunovLmiResult min_trace_lyapunov(const Eigen::MatrixXd& a, double decay_rate
   return out;
 }
 
+}  // namespace
+
+LyapunovLmiResult min_trace_lyapunov(const Eigen::MatrixXd& a, double decay_rate) {
+  if (a.rows() != a.cols() || a.rows() == 0)
+    throw std::invalid_argument("A must be square");
+  return common_lyapunov({a}, decay_rate);
+}
+
 LyapunovLmiResult ts_quadratic_stability(const std::vector<Eigen::MatrixXd>& a) {
   if (a.empty())
     throw std::invalid_argument("T-S model: needs at least one rule");
-  const Eigen::Index n = a[0].rows();
-  Problem problem;
-  const Expression p = problem.symmetric(static_cast<int>(n), "P");
-  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
-  problem.require_positive(p - Expression(identity), 0.0, "P >= I");
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].rows() != n || a[i].cols() != n)
+  for (const auto& ai : a) {
+    if (ai.rows() != a[0].rows() || ai.cols() != a[0].rows()) {
       throw std::invalid_argument("T-S model: every A_i must be n x n");
-    problem.require_negative(a[i].transpose() * p + p * a[i] + Expression(identity), 0.0,
-                             "rule " + std::to_string(i));
+    }
   }
-  problem.minimize(trace_of(p));
-  LyapunovLmiResult out;
-  out.solution = problem.solve();
-  if (out.solution.ok())
-    out.p = value_of(p, out.solution);
-  return out;
+  return common_lyapunov(a, 0.0);
 }
 
 BoundedRealResult bounded_real_gamma(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
