@@ -27,7 +27,8 @@ afc_add_test_suite(design_tests LABEL unit
           design/parameter_drift_test.cpp design/simulator_test.cpp design/riccati_test.cpp
           design/hinf_norm_test.cpp design/plants_test.cpp
           design/seed004_closed_loop_test.cpp design/seed003_closed_loop_test.cpp
-          design/spr_test.cpp
+          design/spr_test.cpp design/seed001_closed_loop_test.cpp
+          design/seed002_closed_loop_test.cpp
   LIBS afc_design)
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)

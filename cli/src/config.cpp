@@ -16,13 +16,24 @@ namespace {
 using io::JsonField;
 
 design::Signal read_signal(const JsonField& f) {
-  f.require_only({"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold"});
+  f.require_only(
+      {"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold", "terms"});
   design::Signal s;
   static const design::Signal::Shape kShapes[] = {
       design::Signal::Shape::kConstant, design::Signal::Shape::kSine,
-      design::Signal::Shape::kSquare, design::Signal::Shape::kUniform,
-      design::Signal::Shape::kGaussian};
-  s.shape = kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian"})];
+      design::Signal::Shape::kSquare,   design::Signal::Shape::kUniform,
+      design::Signal::Shape::kGaussian, design::Signal::Shape::kSum};
+  s.shape =
+      kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian", "sum"})];
+  if (s.shape == design::Signal::Shape::kSum) {
+    const JsonField terms = f.at("terms");
+    if (terms.size() == 0)
+      terms.fail("a sum needs at least one term");
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      s.terms.push_back(read_signal(terms.element(i)));
+  } else if (f.has("terms")) {
+    f.at("terms").fail("only a signal of shape sum has terms");
+  }
   if (auto v = f.find("amplitude"))
     s.amplitude = v->number();
   if (auto v = f.find("angular_frequency"))
@@ -43,7 +54,7 @@ design::Signal read_signal(const JsonField& f) {
 }
 
 nlohmann::json signal_to_json(const design::Signal& s) {
-  static const char* kNames[] = {"constant", "sine", "square", "uniform", "gaussian"};
+  static const char* kNames[] = {"constant", "sine", "square", "uniform", "gaussian", "sum"};
   nlohmann::json j = {{"shape", kNames[static_cast<int>(s.shape)]},
                       {"amplitude", s.amplitude},
                       {"angular_frequency", s.angular_frequency},
@@ -52,6 +63,11 @@ nlohmann::json signal_to_json(const design::Signal& s) {
   if (s.shape == design::Signal::Shape::kUniform || s.shape == design::Signal::Shape::kGaussian) {
     j["seed"] = s.seed;
     j["hold"] = s.hold;
+  }
+  if (s.shape == design::Signal::Shape::kSum) {
+    j["terms"] = nlohmann::json::array();
+    for (const auto& term : s.terms)
+      j["terms"].push_back(signal_to_json(term));
   }
   return j;
 }

@@ -31,5 +31,13 @@ template class afc::runtime::GpRobustFnnController<float>;
 template class afc::runtime::SimplifiedIntervalFnn<float>;
 template class afc::runtime::ErrorObserver<float>;
 template class afc::runtime::HInfinityDelayTerm<float>;
+#include "afc/runtime/conditioning/mu_switched_solve.hpp"
+#include "afc/runtime/petri/petri_basis.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
+#include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
+#include "afc/runtime/schemes/observer_it2_fnn.hpp"
 #include "afc/runtime/schemes/pd_control.hpp"
+
+template class afc::runtime::HybridPetriFnnController<float>;
+template class afc::runtime::ObserverIt2FnnController<float>;
+template class afc::runtime::MimoRegularisedFuzzyController<float>;

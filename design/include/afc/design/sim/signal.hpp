@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace afc::design {
 
@@ -13,17 +15,28 @@ namespace afc::design {
 ///               ("positive first", specs A.11 item 12)
 ///   kUniform:   offset + amplitude * U[-1, 1], a fresh draw held for `hold` seconds
 ///   kGaussian:  offset + amplitude * N(0, 1) (amplitude = standard deviation), held likewise
+///   kSum:       offset + the sum of `terms` (e.g. seed 002's 0.1 sin(0.5 t) + 0.1 cos t)
 /// The random shapes are counter-based: the value on [k hold, (k+1) hold) is a hash of (seed, k),
 /// so it is a pure function of t: any evaluation order, RK4 stage or thread gives the same signal.
 struct Signal {
-  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian };
+  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian, kSum };
   Shape shape = Shape::kConstant;
   double amplitude = 0.0;
   double angular_frequency = 1.0;  ///< omega [rad/s]
   double phase = 0.0;              ///< [rad]
   double offset = 0.0;
-  std::uint64_t seed = 1;  ///< random shapes
-  double hold = 1e-3;      ///< random shapes: how long each draw is held [s]
+  std::uint64_t seed = 1;       ///< random shapes
+  double hold = 1e-3;           ///< random shapes: how long each draw is held [s]
+  std::vector<Signal> terms{};  ///< kSum only
+
+  /// offset + sum of the given terms.
+  static Signal sum(std::vector<Signal> parts, double offset = 0.0) {
+    Signal s;
+    s.shape = Shape::kSum;
+    s.offset = offset;
+    s.terms = std::move(parts);
+    return s;
+  }
 
   double value(double t) const { return derivative(t, 0); }
 
@@ -34,6 +47,12 @@ struct Signal {
     switch (shape) {
       case Shape::kConstant:
         return order == 0 ? offset : 0.0;
+      case Shape::kSum: {
+        double v = order == 0 ? offset : 0.0;
+        for (const Signal& term : terms)
+          v += term.derivative(t, order);
+        return v;
+      }
       case Shape::kSquare:
         return order == 0 ? offset + (std::sin(arg) >= 0.0 ? amplitude : -amplitude) : 0.0;
       case Shape::kUniform:
@@ -65,7 +84,16 @@ struct Signal {
   }
 
   /// True for shapes whose derivatives are meaningful (a reference must be one of these).
-  bool differentiable() const { return shape == Shape::kConstant || shape == Shape::kSine; }
+  bool differentiable() const {
+    if (shape == Shape::kSum) {
+      for (const Signal& term : terms) {
+        if (!term.differentiable())
+          return false;
+      }
+      return true;
+    }
+    return shape == Shape::kConstant || shape == Shape::kSine;
+  }
 
  private:
   std::uint64_t draw_index(double t) const {

@@ -33,13 +33,18 @@ struct CompensatorBounds {
 };
 
 /// u_s for s = e_tilde^T P_o B, X = e_hat^T P_c K_o e_tilde_1, the previous input u (the loop
-/// u <-> u_s is broken with u_{k-1}, specs 4.4) and sgn(g_hat) as +-1.
+/// u <-> u_s is broken with u_{k-1}, specs 4.4) and sgn(g_hat) as +-1 (0 when g is known: the
+/// eps sgn(g_hat) u term belongs to the estimated-g law only). `smoothing` > 0 replaces the outer
+/// sgn(s) by tanh(s / smoothing) (Remark 1; eq. (52) is smoothing = 1); 0 keeps sgn.
 template <typename Scalar>
 Scalar adaptive_compensator(const Scalar& s, const Scalar& x_term, const Scalar& u_previous,
                             const CompensatorBounds<Scalar>& b, double eps, double g_hat_sign,
-                            CompensatorForm form) noexcept {
+                            CompensatorForm form, double smoothing = 0.0) noexcept {
   using std::abs;
-  const Scalar sgn = s > Scalar(0) ? Scalar(1) : (s < Scalar(0) ? Scalar(-1) : Scalar(0));
+  using std::tanh;
+  const Scalar sgn = smoothing > 0.0
+                         ? Scalar(tanh(s / Scalar(smoothing)))
+                         : (s > Scalar(0) ? Scalar(1) : (s < Scalar(0) ? Scalar(-1) : Scalar(0)));
   const Scalar bounds = b.e_f + b.e_g * abs(u_previous) + b.d;
   const Scalar regulariser = Scalar(eps * g_hat_sign) * u_previous;
   switch (form) {

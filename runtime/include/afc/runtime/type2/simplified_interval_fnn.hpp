@@ -15,9 +15,14 @@ namespace afc::runtime {
 /// (m_p^j, m_q^j) and an uncertain width in [narrow, wide]:
 ///   upper_j = exp(-[(x_p - m_p)^2 + (x_q - m_q)^2] / (2 wide_j^2)),
 ///   lower_j = the same with narrow_j  (narrow < wide, so lower <= upper).
+/// An empty centre_q makes it a 1-D set over one input x_p (seed 001 Ex. 2 feeds the other
+/// subsystem's input u this way; narrow = wide gives a type-1 set).
 struct PairPartition {
   std::vector<double> centre_p, centre_q, narrow, wide;
   std::size_t size() const { return centre_p.size(); }
+  bool single() const { return centre_q.empty(); }
+  /// Inputs this set reads: 2 for a pair, 1 for a single input.
+  std::size_t arity() const { return single() ? 1 : 2; }
 };
 
 /// y = (y_r + y_l) / 2 with (eq. (15), (17))
@@ -40,7 +45,8 @@ class SimplifiedIntervalFnn {
     std::size_t rules = 1, sets = 0;
     for (const auto& p : pairs_) {
       const std::size_t n = p.size();
-      if (n == 0 || p.centre_q.size() != n || p.narrow.size() != n || p.wide.size() != n) {
+      if (n == 0 || (!p.single() && p.centre_q.size() != n) || p.narrow.size() != n ||
+          p.wide.size() != n) {
         throw std::invalid_argument(
             "ST2FNN: each pair needs equal, non-empty centre and width lists");
       }
@@ -51,6 +57,7 @@ class SimplifiedIntervalFnn {
       }
       rules *= n;
       sets += n;
+      inputs_ += p.arity();
     }
     rules_ = rules;
     upper_sets_.resize(static_cast<Eigen::Index>(sets));
@@ -60,6 +67,8 @@ class SimplifiedIntervalFnn {
   }
 
   std::size_t pair_count() const { return pairs_.size(); }
+  /// Length of the input vector z (2 per pair, 1 per single-input set).
+  std::size_t input_count() const { return inputs_; }
   std::size_t rule_count() const { return rules_; }
   /// 2M + 2
   std::size_t parameter_count() const { return 2 * rules_ + 2; }
@@ -68,23 +77,28 @@ class SimplifiedIntervalFnn {
   const Vector& upper_firing() const { return upper_; }
   const Vector& lower_firing() const { return lower_; }
 
-  /// Evaluates y for inputs z = [x_p1, x_q1, x_p2, x_q2, ...] and parameters theta; writes
+  /// Evaluates y for inputs z = [x_p1, x_q1, x_p2, x_q2, ...] (one value for a single-input set)
+  /// and parameters theta; writes
   /// dy/dtheta into `gradient` when it is not null (2M + 2 entries).
   Scalar evaluate(const Scalar* z, const Scalar* theta, Scalar* gradient) noexcept {
     using std::exp;
-    std::size_t offset = 0;
+    std::size_t offset = 0, input = 0;
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       const PairPartition& p = pairs_[k];
       for (std::size_t j = 0; j < p.size(); ++j) {
-        const Scalar dp = z[2 * k] - Scalar(p.centre_p[j]);
-        const Scalar dq = z[2 * k + 1] - Scalar(p.centre_q[j]);
-        const Scalar r2 = dp * dp + dq * dq;
+        const Scalar dp = z[input] - Scalar(p.centre_p[j]);
+        Scalar r2 = dp * dp;
+        if (!p.single()) {
+          const Scalar dq = z[input + 1] - Scalar(p.centre_q[j]);
+          r2 += dq * dq;
+        }
         upper_sets_[static_cast<Eigen::Index>(offset + j)] =
             exp(-r2 / Scalar(2.0 * p.wide[j] * p.wide[j]));
         lower_sets_[static_cast<Eigen::Index>(offset + j)] =
             exp(-r2 / Scalar(2.0 * p.narrow[j] * p.narrow[j]));
       }
       offset += p.size();
+      input += p.arity();
     }
     // Products over the grid, expanded pair by pair (as in GridBasis).
     upper_[0] = Scalar(1);
@@ -146,7 +160,7 @@ class SimplifiedIntervalFnn {
 
  private:
   std::vector<PairPartition> pairs_;
-  std::size_t rules_ = 0;
+  std::size_t rules_ = 0, inputs_ = 0;
   Vector upper_sets_, lower_sets_, upper_, lower_;
   Scalar y_r_ = Scalar(0), y_l_ = Scalar(0);
 };
