@@ -3,6 +3,7 @@ function(afc_add_test_suite name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   afc_set_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
@@ -12,7 +13,7 @@ afc_add_test_suite(runtime_tests LABEL unit
   SOURCES runtime/grid_basis_test.cpp runtime/generalized_projection_test.cpp
           runtime/gp_robust_fnn_test.cpp runtime/sha256_test.cpp runtime/frozen_file_test.cpp
           runtime/blocks_test.cpp runtime/jet_test.cpp runtime/controller_facade_test.cpp
-          runtime/seed_blocks_test.cpp
+          runtime/seed_blocks_test.cpp runtime/all_schemes_test.cpp runtime/allocation_counter.cpp
   LIBS afc_runtime_io afc_design)
 
 # The embeddable core must build as C++17 with nothing but the standard library and Eigen.

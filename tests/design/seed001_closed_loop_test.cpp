@@ -9,47 +9,10 @@
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/observer_it2_fnn.hpp"
+#include "scheme_fixtures.hpp"
 
 namespace afc::design {
 namespace {
-
-using runtime::PairPartition;
-
-runtime::ObserverIt2FnnParams example2_params() {
-  runtime::ObserverIt2FnnParams p;
-  p.subsystems = 2;
-  p.order = 2;
-  p.sample_time = 1e-3;
-  p.kc = Eigen::Vector2d(169, 26);
-  p.ko = Eigen::Vector2d(80, 1600);
-  Eigen::Matrix2d ac, ao;
-  ac << 0, 1, -169, -26;
-  ao << -80, 1, -1600, 0;
-  p.pc = solve_continuous_lyapunov(ac, Eigen::Matrix2d::Identity()).x;
-  p.po = solve_continuous_lyapunov(ao, Eigen::Matrix2d::Identity()).x;
-  const PairPartition pair{{-1, 0, 1}, {-1, 0, 1}, {0.4, 0.4, 0.4}, {0.8, 0.8, 0.8}};
-  const PairPartition input{{-20, 0, 20}, {}, {8.49, 8.49, 8.49}, {8.49, 8.49, 8.49}};
-  const double nominal_g[2] = {0.795799, 4.445370};  // g_i at q2 = 0 (specs 8.2)
-  for (int i = 0; i < 2; ++i) {
-    runtime::ObserverIt2FnnChannel c;
-    c.f_sets = {pair, pair, input};
-    c.f_inputs = {0, 1, 2, 3, 4 + (1 - i)};  // both state estimates and the other link's u
-    c.g_sets = {pair, pair};
-    c.g_inputs = {0, 1, 2, 3};
-    c.theta_f0 = Eigen::VectorXd::Zero(2 * 27 + 2);
-    c.theta_f0.tail(2).setConstant(0.5);
-    c.theta_g0 = Eigen::VectorXd::Constant(2 * 9 + 2, nominal_g[i]);
-    c.theta_g0.tail(2).setConstant(0.5);
-    p.channels.push_back(c);
-  }
-  p.gamma_f = p.gamma_g = 10.0;
-  p.gamma_ef = p.gamma_eg = p.gamma_d = 0.1;
-  p.eps = 1e-3;
-  p.weight_g_min = 0.3;
-  p.weight_g_max = 8.0;
-  p.compensator = runtime::CompensatorForm::kRobust;
-  return p;
-}
 
 Scenario example2_scenario() {
   Scenario s;
@@ -65,7 +28,7 @@ Scenario example2_scenario() {
 
 // specs 6.2: the printed P_c, P_o of Ex. 2 and the auxiliary vectors P_o B, P_c K_o.
 TEST(Seed001Design, PrintedLyapunovMatricesOfExampleTwo) {
-  const auto p = example2_params();
+  const auto p = test::seed001_example2_params();
   EXPECT_NEAR(p.pc(0, 0), 87.0 / 26, 1e-12);
   EXPECT_NEAR(p.pc(0, 1), 1.0 / 338, 1e-14);
   EXPECT_NEAR(p.pc(1, 1), 85.0 / 4394, 1e-14);
@@ -82,7 +45,7 @@ TEST(Seed001Design, PrintedLyapunovMatricesOfExampleTwo) {
 // about +-1 over 10 s and Fig. 9 inputs within +-200 after the start.
 TEST(Seed001ExampleTwo, TracksTheSineWithBoundedParameters) {
   const PlanarArm arm(PlanarArmParams::seed001());
-  const auto params = example2_params();
+  const auto params = test::seed001_example2_params();
   runtime::ObserverIt2FnnController<double> controller(params);
   const Metrics m = simulate(arm, controller, example2_scenario()).metrics;
   ASSERT_FALSE(m.diverged);
@@ -106,7 +69,7 @@ TEST(Seed001ExampleTwo, TracksTheSineWithBoundedParameters) {
 // diverges after 6.2-6.8 s for all three compensator forms, even with learning off, because the
 // dropped (P_o B)_2 e_tilde_2 part flips the sign of s; docs/reproductions.md.)
 TEST(Seed001ExampleTwo, OutputOnlyModeReadsOnlyTheOutputs) {
-  auto params = example2_params();
+  auto params = test::seed001_example2_params();
   params.error_signal = runtime::ObservationErrorSignal::kOutputOnly;
   runtime::ObserverIt2FnnController<double> controller(params);
   const double nan = std::nan("");
@@ -122,16 +85,16 @@ TEST(Seed001ExampleTwo, OutputOnlyModeReadsOnlyTheOutputs) {
 }
 
 TEST(Seed001ExampleTwo, RejectsInvalidDesigns) {
-  auto p = example2_params();
+  auto p = test::seed001_example2_params();
   p.channels[0].f_inputs.pop_back();
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = example2_params();
+  p = test::seed001_example2_params();
   p.channels[1].theta_g0.resize(3);
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = example2_params();
+  p = test::seed001_example2_params();
   p.weight_g_min = 0.0;
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = example2_params();
+  p = test::seed001_example2_params();
   p.channels[0].f_inputs[0] = 6;
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
 }

@@ -8,28 +8,10 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
+#include "scheme_fixtures.hpp"
 
 namespace afc::design {
 namespace {
-
-runtime::HybridPetriFnnParams case1_params(double alpha) {
-  runtime::HybridPetriFnnParams p;
-  p.outputs = 1;
-  p.order = 2;
-  p.sample_time = 1e-3;
-  p.partitions = {{{-0.4, -0.2, 0.0, 0.2, 0.4}, {0.2, 0.2, 0.2, 0.2, 0.2}},
-                  {{-1.0, -0.5, 0.0, 0.5, 1.0}, {0.5, 0.5, 0.5, 0.5, 0.5}}};
-  p.kc = Eigen::Vector2d(144, 24);
-  p.ko = Eigen::Vector2d(60, 900);
-  p.initial_estimate = Eigen::Vector2d(0.1, 0.0);
-  p.alpha = alpha;
-  p.rho = Eigen::VectorXd::Constant(1, 20.0);
-  p.varpi = Eigen::VectorXd::Constant(1, 0.05);
-  p.theta_f0 = Eigen::MatrixXd::Zero(25, 1);
-  p.theta_g0 = Eigen::MatrixXd::Ones(25, 1);
-  p.theta_d0 = Eigen::MatrixXd::Zero(25, 1);
-  return p;
-}
 
 Scenario case1_scenario() {
   Scenario s;
@@ -63,7 +45,7 @@ TEST(Seed002Reference, SumOfSinesHasThePrintedDerivatives) {
 // below allows a factor 3 for the integrator and the disturbance draw.
 TEST(Seed002CaseOne, TracksWithBoundedParametersAtAlpha03) {
   const InvertedPendulum plant(InvertedPendulumParams{});
-  runtime::HybridPetriFnnController<double> controller(case1_params(0.3));
+  runtime::HybridPetriFnnController<double> controller(test::seed002_case1_params(0.3));
   SimulationOptions o;
   const Metrics m = simulate(plant, controller, case1_scenario(), o).metrics;
   ASSERT_FALSE(m.diverged);
@@ -89,7 +71,7 @@ TEST(Seed002CaseOne, TracksWithBoundedParametersAtAlpha03) {
 // tokens barely matter here (J 1.005e-3 against 0.98e-3).
 TEST(Seed002CaseOne, TokensOffStillTracks) {
   const InvertedPendulum plant(InvertedPendulumParams{});
-  auto p = case1_params(0.3);
+  auto p = test::seed002_case1_params(0.3);
   p.k_a = 0.0;
   runtime::HybridPetriFnnController<double> controller(p);
   const Metrics m = simulate(plant, controller, case1_scenario()).metrics;
@@ -98,16 +80,16 @@ TEST(Seed002CaseOne, TokensOffStillTracks) {
 }
 
 TEST(Seed002CaseOne, RejectsInvalidDesigns) {
-  auto p = case1_params(0.3);
+  auto p = test::seed002_case1_params(0.3);
   p.alpha = 1.5;
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = case1_params(0.3);
+  p = test::seed002_case1_params(0.3);
   p.mu = 0.05;  // below eps_G
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = case1_params(0.3);
+  p = test::seed002_case1_params(0.3);
   p.band_d.zeta = 2.5;
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = case1_params(0.3);
+  p = test::seed002_case1_params(0.3);
   p.theta_g0 = Eigen::MatrixXd::Ones(24, 1);
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
 }

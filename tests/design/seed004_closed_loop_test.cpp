@@ -8,6 +8,7 @@
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
+#include "scheme_fixtures.hpp"
 
 namespace afc::design {
 namespace {
@@ -66,31 +67,10 @@ TEST(Seed004KnownModel, MatchesTheClosedFormTransient) {
   EXPECT_NEAR(coarse / fine, 2.0, 0.2);
 }
 
-runtime::MimoRegularisedFuzzyParams seed004_params(double input_bound) {
-  runtime::MimoRegularisedFuzzyParams p;
-  p.outputs = 2;
-  p.sample_time = 1e-4;
-  const runtime::InputPartition mf{{-1.25, 0.0, 1.25}, {0.6, 0.6, 0.6}};
-  p.partitions = {mf, mf, mf, mf};
-  p.lambda = Eigen::Vector2d(25, 25);
-  p.k0 = Eigen::Vector2d(15, 15);
-  p.theta_f0 = Eigen::MatrixXd::Zero(81, 2);
-  p.theta_g0 = Eigen::MatrixXd::Zero(81, 4);
-  p.theta_g0.col(0).setOnes();  // theta_g11(0) = 1, theta_g22(0) = 1 (specs B.10 item 4)
-  p.theta_g0.col(3).setOnes();
-  p.eta_f = p.eta_g = 0.5;
-  p.eta_0 = 0.2;
-  p.eps0 = 1e-3;
-  p.epsbar_f = Eigen::Vector2d(0.2, 0.2);
-  p.epsbar_g = 0.2 * Eigen::Matrix2d::Ones();
-  p.input_bound = input_bound;
-  return p;
-}
-
 TEST(Seed004Adaptive, TracksOnThePaperScenarioAndRespectsTheBound) {
   const PlanarArm arm(PlanarArmParams::seed004());
   for (double bound : {std::numeric_limits<double>::infinity(), 150.0, 50.0}) {
-    runtime::MimoRegularisedFuzzyController<double> controller(seed004_params(bound));
+    runtime::MimoRegularisedFuzzyController<double> controller(test::seed004_params(bound));
     const Metrics m = simulate(arm, controller, paper_scenario(10.0, 1e-4)).metrics;
     ASSERT_FALSE(m.diverged) << bound;
     EXPECT_EQ(m.fault_samples, 0);

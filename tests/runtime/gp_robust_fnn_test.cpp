@@ -7,42 +7,7 @@
 #include <cstdlib>
 #include <random>
 
-// Counts heap allocations at the C level, so that both operator new and Eigen's own allocator
-// (which calls malloc directly) are seen. glibc supports replacing malloc this way. Under
-// AddressSanitizer the sanitizer owns malloc: the hook is compiled out and the counting tests are
-// skipped there (the plain build runs them).
-#if defined(__SANITIZE_ADDRESS__)
-#define AFC_COUNT_ALLOCATIONS 0
-namespace {
-std::atomic<long> g_allocations{0};
-}
-#else
-#define AFC_COUNT_ALLOCATIONS 1
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-}
-namespace {
-std::atomic<long> g_allocations{0};
-}
-extern "C" void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t count, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(count, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-extern "C" void free(void* p) {
-  __libc_free(p);
-}
-#endif
+#include "runtime/allocation_counter.hpp"
 
 namespace afc::runtime {
 
@@ -159,7 +124,8 @@ TEST(GpRobustFnn, ProjectionKeepsEveryBlockInsideZetaTimesRadiusUnderAnyInputs) 
 }
 
 TEST(GpRobustFnn, StepDoesNotAllocate) {
-  if (!AFC_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+  if (!afc::test::kCountsAllocations)
+    GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   for (NominalPoint policy :
        {NominalPoint::kAffine, NominalPoint::kPreviousSample, NominalPoint::kPreviousInput}) {
     GpRobustFnnParams p = grid_params();
@@ -168,18 +134,18 @@ TEST(GpRobustFnn, StepDoesNotAllocate) {
     GpRobustFnnController<double> c(p);
     double x[] = {0.1, 0.0};
     const double r[] = {0.0, 0.1, 0.0};
-    const long before = g_allocations.load();
+    const long before = afc::test::allocations();
     for (int i = 0; i < 100000; ++i) {
       x[0] = 0.1 * std::sin(1e-3 * i);
       c.step(x, r);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(afc::test::allocations() - before, 0);
   }
   // The counter does see allocations (so the zero above is meaningful).
-  const long before = g_allocations.load();
+  const long before = afc::test::allocations();
   Eigen::VectorXd probe(1000);
   probe.setZero();
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(afc::test::allocations() - before, 0);
 }
 
 TEST(GpRobustFnn, ValidationNamesTheParameter) {
@@ -214,7 +180,8 @@ struct DiagonalModel {
 };
 
 TEST(OtherSchemes, StepDoesNotAllocate) {
-  if (!AFC_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+  if (!afc::test::kCountsAllocations)
+    GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
   MimoRegularisedFuzzyParams p;
   p.outputs = 2;
   const InputPartition mf{{-1.25, 0.0, 1.25}, {0.6, 0.6, 0.6}};
@@ -234,13 +201,13 @@ TEST(OtherSchemes, StepDoesNotAllocate) {
   double x[4] = {0.5, 0.0, 0.25, 0.0};
   const double r[6] = {0.0, 1.0, 0.0, 0.0, 1.0, 0.0};
   double u[2];
-  const long before = g_allocations.load();
+  const long before = afc::test::allocations();
   for (int i = 0; i < 100000; ++i) {
     x[0] = 0.5 * std::cos(1e-3 * i);
     mimo.step(x, r, u);
     baseline.step(x, r, u);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(afc::test::allocations() - before, 0);
   EXPECT_EQ(mimo.faults(), 0u);
   // Non-finite measurements hold the previous inputs.
   mimo.step(x, r, u);

@@ -28,13 +28,27 @@ class FeedbackLinearisation {
         f_(p_),
         g_(p_, p_),
         nu_(p_),
+        solution_(Eigen::VectorXd::Zero(p_)),
+        previous_(Eigen::VectorXd::Zero(p_)),
         lu_(p_) {}
 
-  void reset() noexcept { faults_ = kFaultNone; }
+  void reset() noexcept {
+    faults_ = kFaultNone;
+    previous_.setZero();
+  }
   std::uint32_t faults() const { return faults_; }
 
   void step(const double* x, const double* r, double* u) noexcept {
     faults_ = kFaultNone;
+    Eigen::Map<Eigen::VectorXd> out(u, p_);
+    for (Eigen::Index i = 0; i < p_; ++i) {
+      if (!valid_input(x[2 * i]) || !valid_input(x[2 * i + 1]) || !valid_input(r[3 * i]) ||
+          !valid_input(r[3 * i + 1]) || !valid_input(r[3 * i + 2])) {
+        out = previous_;
+        faults_ |= kFaultNonFiniteInput;
+        return;
+      }
+    }
     model_.drift(x, f_.data());
     double gain[64];
     model_.input_gain(x, gain);
@@ -46,12 +60,14 @@ class FeedbackLinearisation {
       nu_[i] = -f_[i] + r[3 * i + 2] + lambda_[i] * e_dot + k0_[i] * s;
     }
     lu_.compute(g_);
-    Eigen::Map<Eigen::VectorXd> out(u, p_);
-    out.noalias() = lu_.solve(nu_);
-    if (!out.allFinite()) {
-      out.setZero();
+    solution_.noalias() = lu_.solve(nu_);
+    if (!solution_.allFinite()) {
+      out = previous_;
       faults_ |= kFaultNonFiniteOutput;
+      return;
     }
+    out = solution_;
+    previous_ = solution_;
   }
 
  private:
@@ -60,7 +76,7 @@ class FeedbackLinearisation {
   Eigen::Index p_;
   Eigen::VectorXd f_;
   Eigen::MatrixXd g_;
-  Eigen::VectorXd nu_;
+  Eigen::VectorXd nu_, solution_, previous_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::uint32_t faults_ = kFaultNone;
 };

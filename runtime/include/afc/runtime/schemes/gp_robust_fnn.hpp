@@ -121,10 +121,10 @@ class GpRobustFnnController {
     const Eigen::Index n = params_.order;
     faults_ = kFaultNone;
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (!is_finite(x[i]) || !is_finite(reference[i]))
+      if (!valid_input(x[i]) || !valid_input(reference[i]))
         return hold(kFaultNonFiniteInput);
     }
-    if (!is_finite(reference[n]))
+    if (!valid_input(reference[n]))
       return hold(kFaultNonFiniteInput);
 
     // Nominal point (x_0, u_0) and the deviations from it.

@@ -48,8 +48,8 @@ class HInfinityTrackingController {
 
   void step(const double* x, const double* reference, double* u) noexcept {
     faults_ = kFaultNone;
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]) ||
-        !std::isfinite(reference[0])) {
+    if (!valid_input(x[0]) || !valid_input(x[1]) || !valid_input(x[2]) ||
+        !valid_input(reference[0])) {
       faults_ |= kFaultNonFiniteInput;
       u[0] = tau_;
       return;

@@ -112,10 +112,10 @@ class HybridPetriFnnController {
     const int n = params_.order, p = params_.outputs;
     faults_ = kFaultNone;
     for (int i = 0; i < p; ++i) {
-      if (!isfinite(x[i * n]))
+      if (!valid_input(x[i * n]))
         return hold(u, kFaultNonFiniteInput);
       for (int k = 0; k <= n; ++k) {
-        if (!isfinite(r[i * (n + 1) + k]))
+        if (!valid_input(r[i * (n + 1) + k]))
           return hold(u, kFaultNonFiniteInput);
       }
     }

@@ -83,11 +83,11 @@ class MimoRegularisedFuzzyController {
     const Eigen::Index n = params_.outputs;
     faults_ = kFaultNone;
     for (Eigen::Index i = 0; i < 2 * n; ++i) {
-      if (!isfinite(x[i]))
+      if (!valid_input(x[i]))
         return hold(u, kFaultNonFiniteInput);
     }
     for (Eigen::Index i = 0; i < 3 * n; ++i) {
-      if (!isfinite(r[i]))
+      if (!valid_input(r[i]))
         return hold(u, kFaultNonFiniteInput);
     }
     basis_.evaluate(x, xi_.data());

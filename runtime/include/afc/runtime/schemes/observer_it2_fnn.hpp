@@ -129,11 +129,11 @@ class ObserverIt2FnnController {
     faults_ = kFaultNone;
     for (int i = 0; i < p; ++i) {
       for (int k = 0; k < n; ++k) {
-        if ((oracle || k == 0) && !isfinite(x[i * n + k]))
+        if ((oracle || k == 0) && !valid_input(x[i * n + k]))
           return hold(u, kFaultNonFiniteInput);
       }
       for (int k = 0; k <= n; ++k) {
-        if (!isfinite(r[i * (n + 1) + k]))
+        if (!valid_input(r[i * (n + 1) + k]))
           return hold(u, kFaultNonFiniteInput);
       }
     }

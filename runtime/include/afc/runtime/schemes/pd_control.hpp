@@ -32,27 +32,45 @@ class PdController {
     }
   }
 
-  void reset() noexcept { faults_ = kFaultNone; }
+  void reset() noexcept {
+    faults_ = kFaultNone;
+    for (double& v : previous_)
+      v = 0.0;
+  }
   std::uint32_t faults() const { return faults_; }
 
   void step(const double* x, const double* r, double* u) noexcept {
     const Eigen::Index p = kp_.size();
-    double extra[16];
-    feedforward_(x, r, extra);
     faults_ = kFaultNone;
     for (Eigen::Index i = 0; i < p; ++i) {
-      const double e = r[3 * i] - x[2 * i], e_dot = r[3 * i + 1] - x[2 * i + 1];
-      u[i] = kp_[i] * e + kd_[i] * e_dot + extra[i];
-      if (!std::isfinite(u[i])) {
-        u[i] = 0.0;
-        faults_ |= kFaultNonFiniteInput;
-      }
+      if (!valid_input(x[2 * i]) || !valid_input(x[2 * i + 1]) || !valid_input(r[3 * i]) ||
+          !valid_input(r[3 * i + 1]) || !valid_input(r[3 * i + 2]))
+        return hold(u, kFaultNonFiniteInput);
     }
+    double extra[16];
+    feedforward_(x, r, extra);
+    double value[16];
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const double e = r[3 * i] - x[2 * i], e_dot = r[3 * i + 1] - x[2 * i + 1];
+      value[i] = kp_[i] * e + kd_[i] * e_dot + extra[i];
+      if (!std::isfinite(value[i]))
+        return hold(u, kFaultNonFiniteOutput);
+    }
+    for (Eigen::Index i = 0; i < p; ++i)
+      u[i] = previous_[i] = value[i];
   }
 
  private:
+  /// Invalid data: the previous output is held (faults.hpp).
+  void hold(double* u, std::uint32_t fault) noexcept {
+    faults_ |= fault;
+    for (Eigen::Index i = 0; i < kp_.size(); ++i)
+      u[i] = previous_[i];
+  }
+
   Eigen::VectorXd kp_, kd_;
   Feedforward feedforward_;
+  double previous_[16] = {};
   std::uint32_t faults_ = kFaultNone;
 };
 
