@@ -14,3 +14,14 @@ afc_set_warnings(solvers_vs_slicot)
 add_executable(lmi_bench lmi_bench.cpp)
 target_link_libraries(lmi_bench PRIVATE afc_lmi benchmark::benchmark_main)
 afc_set_warnings(lmi_bench)
+
+# fuzzylite 6 (libfuzzylite-dev) is used only here, as the peer afc's fuzzy inference is measured
+# against. Its headers are included as SYSTEM so that they do not trip afc's warning set.
+find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
+find_path(FUZZYLITE_INCLUDE_DIR fl/fuzzylite.h REQUIRED)
+add_library(fuzzylite::fuzzylite INTERFACE IMPORTED)
+target_include_directories(fuzzylite::fuzzylite SYSTEM INTERFACE ${FUZZYLITE_INCLUDE_DIR})
+target_link_libraries(fuzzylite::fuzzylite INTERFACE ${FUZZYLITE_LIBRARY})
+add_executable(compare_fuzzylite compare_fuzzylite.cpp)
+target_link_libraries(compare_fuzzylite PRIVATE afc::runtime fuzzylite::fuzzylite)
+afc_set_warnings(compare_fuzzylite)

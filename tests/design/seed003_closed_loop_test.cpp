@@ -42,17 +42,33 @@ TEST(Seed003HInfinity, ClosedLoopSpectrum) {
   }
 }
 
-double steady_psi_error(double rho) {
+// The example's fuzzy-neural part (specs 7.7, 7.8): five Gaussians (s.d. 0.03) per input with
+// saturating outer sets, 125 rules, c_hat(0) = 10, P1(0) = I, alpha0 = k0 = 1.
+runtime::FuzzyNeuralPart example_fuzzy_neural(runtime::FuzzyNeuralLaw law) {
+  runtime::FuzzyNeuralPart f;
+  f.enabled = true;
+  const std::vector<double> w(5, 0.03);
+  f.partitions = {{{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
+                  {{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
+                  {{0.9, 0.95, 1.0, 1.05, 1.1}, w, true}};
+  f.law = law;
+  return f;
+}
+
+double steady_psi_error(double rho, runtime::FuzzyNeuralPart fuzzy_neural = {},
+                        double sample_time = 1e-4) {
   const GyroscopeSurrogate plant({});
   runtime::HInfinityTrackingParams p;
   p.rho = rho;
+  p.fuzzy_neural = fuzzy_neural;
+  p.sample_time = sample_time;
   const LyapunovResult pc5 = solve_continuous_lyapunov(lambda_c5(), Eigen::Matrix3d::Identity());
   p.bt_p = (Eigen::RowVector3d(1, 0, 1) * pc5.x).transpose();
   runtime::HInfinityTrackingController controller(p);
   Scenario s;
   s.duration = 5.0;
   s.plant_step = 1e-4;
-  s.sample_time = 1e-4;
+  s.sample_time = sample_time;
   s.initial_state = Eigen::Vector3d::Zero();
   s.references = {Signal{Signal::Shape::kConstant, 0.0, 1.0, 0.0, 125.0}};  // r_m = 125
   s.disturbances = {Signal{Signal::Shape::kSine, 2.0, 1.0, 0.0, 0.0}};      // w = 2 sin t
@@ -78,6 +94,26 @@ TEST(Seed003HInfinity, SmallerRhoGivesSmallerSteadyStateError) {
   std::printf("max |psi - psi_m| on [3, 5] s: rho = 0.5: %.3e, rho = 0.1: %.3e\n", coarse, tight);
   EXPECT_LT(tight, coarse);
   EXPECT_LT(coarse, 0.05);
+}
+
+// The paper: with the FN part the maximum steady-state error falls from 4.1 % to 1.8 % (rho = 0.5)
+// and from 2.15 % to 0.86 % (rho = 0.1). On the surrogate with the example's values (c_hat(0) = 10,
+// so W c_hat starts as 10 (theta' + theta + psi)) afc measures the opposite: about 5x larger
+// errors with the FN part for both laws within the 5 s horizon (docs/reproductions.md). The test
+// asserts what holds: the loop stays bounded and the error stays within 10 %. T_s = 1 ms keeps the
+// 375 x 375 P1 update affordable (the exact rank-one update has no step-size limit).
+TEST(Seed003HInfinity, FuzzyNeuralPartStaysBoundedForBothLaws) {
+  for (auto law : {runtime::FuzzyNeuralLaw::kComposite, runtime::FuzzyNeuralLaw::kGradient}) {
+    for (double rho : {0.5, 0.1}) {
+      const double with_fn = steady_psi_error(rho, example_fuzzy_neural(law), 1e-3);
+      const double without = steady_psi_error(rho, {}, 1e-3);
+      std::printf(
+          "law %d, rho %.1f, T_s = 1 ms: max |psi - psi_m| on [3, 5] s with FN = %.3e, "
+          "without = %.3e\n",
+          static_cast<int>(law), rho, with_fn, without);
+      EXPECT_LT(with_fn, 0.1);
+    }
+  }
 }
 
 }  // namespace

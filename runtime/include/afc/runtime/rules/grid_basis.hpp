@@ -11,10 +11,13 @@
 
 namespace afc::runtime {
 
-/// The fuzzy sets of one input: Gaussian centres and widths (same length, widths > 0).
+/// The fuzzy sets of one input: Gaussian centres and widths (same length, widths > 0). With
+/// `shoulders` the outer sets saturate: the first is 1 below its centre, the last 1 above its
+/// centre (seed 003 eqs. (44)-(49)), so an input far outside the grid still has a full membership.
 struct InputPartition {
   std::vector<double> centres;
   std::vector<double> widths;
+  bool shoulders = false;
 };
 
 /// Normalised basis w_i = prod_j mu_j^{(i_j)}(z_j) / sum_l prod_j mu_j^{(l_j)}(z_j) over the full
@@ -55,6 +58,7 @@ class GridBasis {
       }
       set_offsets_.push_back(offset);
       set_counts_.push_back(p.centres.size());
+      shoulders_.push_back(p.shoulders ? 1 : 0);
       offset += p.centres.size();
       rules *= p.centres.size();
     }
@@ -81,11 +85,16 @@ class GridBasis {
     for (std::size_t j = 0; j < set_counts_.size(); ++j) {
       const auto begin = static_cast<Eigen::Index>(set_offsets_[j]);
       const auto count = static_cast<Eigen::Index>(set_counts_[j]);
-      Scalar largest = gaussian_log_membership(z[j], centres_[begin], widths_[begin], form_);
+      const bool shoulders = shoulders_[j] != 0;
+      Scalar largest = shoulders && z[j] < centres_[begin]
+                           ? Scalar(0)
+                           : gaussian_log_membership(z[j], centres_[begin], widths_[begin], form_);
       memberships_[begin] = largest;
       for (Eigen::Index k = 1; k < count; ++k) {
         const Scalar q =
-            gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
+            shoulders && k + 1 == count && z[j] > centres_[begin + k]
+                ? Scalar(0)
+                : gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
         memberships_[begin + k] = q;
         if (q > largest)
           largest = q;
@@ -120,6 +129,7 @@ class GridBasis {
   GaussianForm form_ = GaussianForm::kUnitExponent;
   std::vector<std::size_t> set_offsets_;
   std::vector<std::size_t> set_counts_;
+  std::vector<unsigned char> shoulders_;
   std::size_t rules_ = 0;
   Vector centres_;
   Vector widths_;
