@@ -61,10 +61,12 @@ struct System {
   std::size_t rules() const { return theta.size(); }
 };
 
-// M sets per input, centres evenly spread over [-1, 1] and jittered, widths about the spacing;
-// consequents uniform in [-2, 2]. Inputs reach a little beyond the outer centres.
+// M sets per input, centres evenly spread over [-1, 1], widths about the spacing; consequents
+// uniform in [-2, 2]. Inputs reach a little beyond the outer centres. `jittered`: centres moved
+// by up to 15 % of the spacing and widths drawn per set; otherwise a uniform grid with one width,
+// the layout afc's design layer builds (the `grid` entries of a config) and the papers use.
 System make_system(const std::string& label, std::size_t inputs, std::size_t sets,
-                   std::mt19937_64& rng) {
+                   std::mt19937_64& rng, bool jittered = true) {
   System s;
   s.label = label;
   const double spacing = 2.0 / static_cast<double>(sets - 1);
@@ -74,8 +76,8 @@ System make_system(const std::string& label, std::size_t inputs, std::size_t set
   for (std::size_t j = 0; j < inputs; ++j) {
     InputPartition p;
     for (std::size_t k = 0; k < sets; ++k) {
-      p.centres.push_back(-1.0 + spacing * static_cast<double>(k) + jitter(rng));
-      p.widths.push_back(width(rng));
+      p.centres.push_back(-1.0 + spacing * static_cast<double>(k) + (jittered ? jitter(rng) : 0.0));
+      p.widths.push_back(jittered ? width(rng) : 0.6 * spacing);
     }
     s.partitions.push_back(p);
     rules *= sets;
@@ -290,6 +292,8 @@ int main() {
     systems.push_back(make_system("4 inputs x 5 sets", 4, 5, rng));
     // The same 625 rules over 2 inputs: separates the cost per rule from the cost per input.
     systems.push_back(make_system("2 inputs x 25 sets", 2, 25, rng));
+    systems.push_back(make_system("2 x 3 uniform grid", 2, 3, rng, false));
+    systems.push_back(make_system("4 x 5 uniform grid", 4, 5, rng, false));
 
     // fuzzylite skips a rule whose activation degree is not greater than 0 by more than its
     // macheps (default 1e-6): Rule::trigger uses Op::isGt(degree, 0). The exact weighted average
@@ -358,6 +362,7 @@ int main() {
     };
     growth(0, 1);
     growth(2, 1);
+    growth(3, 4);
     std::printf("fuzzylite/afc time ratio: %.1f\n", timings[0].fl_ns / timings[0].afc_ns);
     return 0;
   } catch (const std::exception& e) {

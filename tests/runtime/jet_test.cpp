@@ -28,7 +28,7 @@ Scalar second_output(const Scalar& x1, const Scalar& x2) {
 TEST(JetDerivative, ControlStepMatchesCentralDifferences) {
   const double x1 = 0.2, x2 = -0.1;
   const Jet2 u = second_output(Jet2(x1, 0), Jet2(x2, 1));
-  EXPECT_EQ(u.a, second_output(x1, x2));
+  EXPECT_NEAR(u.a, second_output(x1, x2), 1e-13 * std::abs(u.a));  // Jet's exp may round apart
   const double h = 1e-6;
   const double d1 = (second_output(x1 + h, x2) - second_output(x1 - h, x2)) / (2 * h);
   const double d2 = (second_output(x1, x2 + h) - second_output(x1, x2 - h)) / (2 * h);

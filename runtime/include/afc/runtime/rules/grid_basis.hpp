@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -24,11 +25,14 @@ struct InputPartition {
 /// grid of the inputs' fuzzy sets. Rule i has grid index (i_1, ..., i_N) with the first input
 /// varying slowest: i = ((i_1 M_2 + i_2) M_3 + i_3) ... .
 ///
-/// Evaluation is separable: the 1-D memberships are computed once per input (sum_j M_j
-/// exponentials), then the h = prod_j M_j products are formed by expanding one input at a time
-/// (about h M/(M-1) multiplications). Each input's memberships are divided by their largest value
-/// before the products; the normalisation cancels that factor exactly, so w is unchanged, but the
-/// largest product is 1 and the denominator is >= 1 for every finite z. No rule base underflows.
+/// Evaluation is separable. The full-grid denominator factorises,
+///   sum_l prod_j mu_j^{(l_j)} = prod_j S_j,  S_j = sum_k mu_j^{(k)}(z_j),
+/// so w_i = prod_j (mu_j^{(i_j)} / S_j): each input's M_j memberships are normalised once, then
+/// the h = prod_j M_j products are formed by expanding one input at a time (about h M/(M-1)
+/// multiplications), with no pass over the rules for a denominator. When every membership of an
+/// input would underflow (z far outside its sets) they are taken relative to the largest in the
+/// log domain; each normalised factor's largest entry is then >= 1/M_j, so for any finite z no
+/// basis becomes 0/0.
 ///
 /// Memory is sized in the constructor; evaluate() does not allocate.
 template <typename Scalar>
@@ -63,13 +67,16 @@ class GridBasis {
       rules *= p.centres.size();
     }
     centres_.resize(static_cast<Eigen::Index>(offset));
-    widths_.resize(static_cast<Eigen::Index>(offset));
+    curvatures_.resize(static_cast<Eigen::Index>(offset));
     memberships_.resize(static_cast<Eigen::Index>(offset));
     for (std::size_t j = 0; j < partitions.size(); ++j) {
       for (std::size_t k = 0; k < set_counts_[j]; ++k) {
         const auto idx = static_cast<Eigen::Index>(set_offsets_[j] + k);
         centres_[idx] = Scalar(partitions[j].centres[k]);
-        widths_[idx] = Scalar(partitions[j].widths[k]);
+        const double w = partitions[j].widths[k];
+        // log mu = curvature (z - c)^2 (see GaussianForm).
+        curvatures_[idx] =
+            Scalar(form == GaussianForm::kUnitExponent ? -1.0 / (w * w) : -0.5 / (w * w));
       }
     }
     rules_ = rules;
@@ -81,28 +88,8 @@ class GridBasis {
   /// Writes the normalised basis for the inputs z[0..N-1] into w[0..h-1]. The caller guarantees
   /// finite z (the schemes check their inputs first).
   void evaluate(const Scalar* z, Scalar* w) noexcept {
-    using std::exp;
-    for (std::size_t j = 0; j < set_counts_.size(); ++j) {
-      const auto begin = static_cast<Eigen::Index>(set_offsets_[j]);
-      const auto count = static_cast<Eigen::Index>(set_counts_[j]);
-      const bool shoulders = shoulders_[j] != 0;
-      Scalar largest = shoulders && z[j] < centres_[begin]
-                           ? Scalar(0)
-                           : gaussian_log_membership(z[j], centres_[begin], widths_[begin], form_);
-      memberships_[begin] = largest;
-      for (Eigen::Index k = 1; k < count; ++k) {
-        const Scalar q =
-            shoulders && k + 1 == count && z[j] > centres_[begin + k]
-                ? Scalar(0)
-                : gaussian_log_membership(z[j], centres_[begin + k], widths_[begin + k], form_);
-        memberships_[begin + k] = q;
-        if (q > largest)
-          largest = q;
-      }
-      for (Eigen::Index k = 0; k < count; ++k) {
-        memberships_[begin + k] = exp(memberships_[begin + k] - largest);
-      }
-    }
+    for (std::size_t j = 0; j < set_counts_.size(); ++j)
+      memberships(j, z[j]);
     // Expand the grid one input at a time, in place and back to front, so that w[a] is read
     // before any write to an index <= a.
     w[0] = Scalar(1);
@@ -117,22 +104,48 @@ class GridBasis {
       }
       length *= count;
     }
-    Scalar sum(0);
-    for (std::size_t i = 0; i < rules_; ++i)
-      sum += w[i];
-    const Scalar inverse = Scalar(1) / sum;
-    for (std::size_t i = 0; i < rules_; ++i)
-      w[i] *= inverse;
   }
 
  private:
+  /// Normalised memberships of input j, one exponential per set.
+  void memberships(std::size_t j, const Scalar& z) noexcept {
+    using std::exp;
+    const auto begin = static_cast<Eigen::Index>(set_offsets_[j]);
+    const auto count = static_cast<Eigen::Index>(set_counts_[j]);
+    const bool shoulders = shoulders_[j] != 0;
+    Scalar* mu = memberships_.data() + begin;
+    const Scalar* c = centres_.data() + begin;
+    const Scalar* k2 = curvatures_.data() + begin;
+    Scalar largest(0);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const Scalar d = z - c[k];
+      const bool saturated =
+          shoulders && ((k == 0 && d < Scalar(0)) || (k + 1 == count && d > Scalar(0)));
+      mu[k] = saturated ? Scalar(0) : Scalar(k2[k] * d * d);
+      if (k == 0 || mu[k] > largest)
+        largest = mu[k];
+    }
+    // Shift by the largest log only when the memberships could underflow: without the shift
+    // every value >= e^-600 keeps full precision, and smaller ones are < e^-108 relative to the
+    // largest.
+    const Scalar shift = largest > Scalar(-600) ? Scalar(0) : largest;
+    Scalar sum(0);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      mu[k] = exp(mu[k] - shift);
+      sum += mu[k];
+    }
+    const Scalar inverse = Scalar(1) / sum;
+    for (Eigen::Index k = 0; k < count; ++k)
+      mu[k] *= inverse;
+  }
+
   GaussianForm form_ = GaussianForm::kUnitExponent;
   std::vector<std::size_t> set_offsets_;
   std::vector<std::size_t> set_counts_;
   std::vector<unsigned char> shoulders_;
   std::size_t rules_ = 0;
   Vector centres_;
-  Vector widths_;
+  Vector curvatures_;  ///< -1/s^2 or -1/(2 s^2) per set
   Vector memberships_;
 };
 
