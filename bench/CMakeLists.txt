@@ -25,3 +25,9 @@ target_link_libraries(fuzzylite::fuzzylite INTERFACE ${FUZZYLITE_LIBRARY})
 add_executable(compare_fuzzylite compare_fuzzylite.cpp)
 target_link_libraries(compare_fuzzylite PRIVATE afc::runtime fuzzylite::fuzzylite)
 afc_set_warnings(compare_fuzzylite)
+
+# step() of every scheme, on the tests' parameter fixtures.
+add_executable(scheme_step_bench scheme_step_bench.cpp)
+target_link_libraries(scheme_step_bench PRIVATE afc_design benchmark::benchmark_main)
+target_include_directories(scheme_step_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+afc_set_warnings(scheme_step_bench)

@@ -6,6 +6,7 @@
 
 #include "afc/design/lyapunov.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
+#include "afc/runtime/schemes/hinf_tracking.hpp"
 #include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
 #include "afc/runtime/schemes/observer_it2_fnn.hpp"
@@ -115,6 +116,19 @@ inline runtime::MimoRegularisedFuzzyParams seed004_params(double input_bound) {
   p.epsbar_g = 0.2 * Eigen::Matrix2d::Ones();
   p.input_bound = input_bound;
   return p;
+}
+
+// The example's fuzzy-neural part (specs 7.7, 7.8): five Gaussians (s.d. 0.03) per input with
+// saturating outer sets, 125 rules, c_hat(0) = 10, P1(0) = I, alpha0 = k0 = 1.
+inline runtime::FuzzyNeuralPart seed003_fuzzy_neural(runtime::FuzzyNeuralLaw law) {
+  runtime::FuzzyNeuralPart f;
+  f.enabled = true;
+  const std::vector<double> w(5, 0.03);
+  f.partitions = {{{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
+                  {{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
+                  {{0.9, 0.95, 1.0, 1.05, 1.1}, w, true}};
+  f.law = law;
+  return f;
 }
 
 }  // namespace afc::test

@@ -9,6 +9,7 @@
 #include "afc/design/plants/gyroscope.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
+#include "scheme_fixtures.hpp"
 
 namespace afc::design {
 namespace {
@@ -40,19 +41,6 @@ TEST(Seed003HInfinity, ClosedLoopSpectrum) {
     EXPECT_NEAR(pair_re, re1, 5e-3) << rho;
     EXPECT_NEAR(pair_im, im1, 5e-3) << rho;
   }
-}
-
-// The example's fuzzy-neural part (specs 7.7, 7.8): five Gaussians (s.d. 0.03) per input with
-// saturating outer sets, 125 rules, c_hat(0) = 10, P1(0) = I, alpha0 = k0 = 1.
-runtime::FuzzyNeuralPart example_fuzzy_neural(runtime::FuzzyNeuralLaw law) {
-  runtime::FuzzyNeuralPart f;
-  f.enabled = true;
-  const std::vector<double> w(5, 0.03);
-  f.partitions = {{{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
-                  {{-0.1, -0.05, 0.0, 0.05, 0.1}, w, true},
-                  {{0.9, 0.95, 1.0, 1.05, 1.1}, w, true}};
-  f.law = law;
-  return f;
 }
 
 double steady_psi_error(double rho, runtime::FuzzyNeuralPart fuzzy_neural = {},
@@ -105,7 +93,7 @@ TEST(Seed003HInfinity, SmallerRhoGivesSmallerSteadyStateError) {
 TEST(Seed003HInfinity, FuzzyNeuralPartStaysBoundedForBothLaws) {
   for (auto law : {runtime::FuzzyNeuralLaw::kComposite, runtime::FuzzyNeuralLaw::kGradient}) {
     for (double rho : {0.5, 0.1}) {
-      const double with_fn = steady_psi_error(rho, example_fuzzy_neural(law), 1e-3);
+      const double with_fn = steady_psi_error(rho, test::seed003_fuzzy_neural(law), 1e-3);
       const double without = steady_psi_error(rho, {}, 1e-3);
       std::printf(
           "law %d, rho %.1f, T_s = 1 ms: max |psi - psi_m| on [3, 5] s with FN = %.3e, "
