@@ -23,6 +23,7 @@ add_subdirectory(runtime)
 add_subdirectory(lmi)
 add_subdirectory(design)
 add_subdirectory(tuning)
+add_subdirectory(examples)
 add_subdirectory(cli)
 
 if(AFC_BUILD_TESTS)

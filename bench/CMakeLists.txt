@@ -28,6 +28,5 @@ afc_set_warnings(compare_fuzzylite)
 
 # step() of every scheme, on the tests' parameter fixtures.
 add_executable(scheme_step_bench scheme_step_bench.cpp)
-target_link_libraries(scheme_step_bench PRIVATE afc_design benchmark::benchmark_main)
-target_include_directories(scheme_step_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(scheme_step_bench PRIVATE afc_examples benchmark::benchmark_main)
 afc_set_warnings(scheme_step_bench)

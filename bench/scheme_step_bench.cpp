@@ -1,5 +1,5 @@
 // step() latency of every scheme at the sizes of the papers' examples (docs/performance.md). The
-// parameter sets are the tests' fixtures (tests/scheme_fixtures.hpp), so the benchmark measures
+// parameter sets are examples/include/afc/examples/paper_parameters.hpp, so the benchmark measures
 // exactly the controllers the closed-loop tests check.
 #include <benchmark/benchmark.h>
 
@@ -7,7 +7,7 @@
 
 #include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/pd_control.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace {
 
@@ -32,7 +32,7 @@ void run_mimo(benchmark::State& state, Controller& c, double* x, const double* r
 // Seed 000, 3 x 3 x 2 rules (the small smooth set); the pendulum's 125-rule case is in
 // runtime_bench (BM_GpRobustFnnStep/5).
 void BM_Seed000GpRobustFnn(benchmark::State& state) {
-  runtime::GpRobustFnnController<double> c(test::seed000_smooth_params());
+  runtime::GpRobustFnnController<double> c(examples::seed000_smooth_params());
   double x[2] = {0.1, 0.0};
   const double r[3] = {0.0, 0.1, 0.0};
   long k = 0;
@@ -46,7 +46,7 @@ BENCHMARK(BM_Seed000GpRobustFnn);
 
 // Seed 001 Ex. 2: two links, f_i over 27 rules (two 2-D pairs + the other input), g_i over 9.
 void BM_Seed001ObserverIt2Fnn(benchmark::State& state) {
-  runtime::ObserverIt2FnnController<double> c(test::seed001_example2_params());
+  runtime::ObserverIt2FnnController<double> c(examples::seed001_example2_params());
   double x[4] = {0.1, 0.0, -0.1, 0.0};
   const double r[6] = {0, 1, 0, 0, 1, 0};
   run_mimo(state, c, x, r, 0.1);
@@ -56,7 +56,7 @@ BENCHMARK(BM_Seed001ObserverIt2Fnn);
 
 // Seed 002 case 1: one output, 5 x 5 rules, tokens on.
 void BM_Seed002HybridPetriFnn(benchmark::State& state) {
-  runtime::HybridPetriFnnController<double> c(test::seed002_case1_params(0.3));
+  runtime::HybridPetriFnnController<double> c(examples::seed002_case1_params(0.3));
   double x[2] = {0.2, 0.0};
   const double r[3] = {0.1, 0.05, -0.1};
   run_mimo(state, c, x, r, 0.1);
@@ -70,7 +70,7 @@ void BM_Seed003HInfinity(benchmark::State& state) {
   p.sample_time = 1e-3;
   if (state.range(0) > 0)
     p.fuzzy_neural =
-        test::seed003_fuzzy_neural(state.range(0) == 1 ? runtime::FuzzyNeuralLaw::kComposite
+        examples::seed003_fuzzy_neural(state.range(0) == 1 ? runtime::FuzzyNeuralLaw::kComposite
                                                        : runtime::FuzzyNeuralLaw::kGradient);
   runtime::HInfinityTrackingController c(p);
   double x[3] = {0.0, 0.0, 0.9};
@@ -82,7 +82,7 @@ BENCHMARK(BM_Seed003HInfinity)->Arg(0)->Arg(1)->Arg(2);
 
 // Seed 004: two outputs, 81 rules, theta_f (81 x 2) and theta_g (81 x 4).
 void BM_Seed004MimoRegularisedFuzzy(benchmark::State& state) {
-  runtime::MimoRegularisedFuzzyController<double> c(test::seed004_params(150.0));
+  runtime::MimoRegularisedFuzzyController<double> c(examples::seed004_params(150.0));
   double x[4] = {0.5, 0.0, 0.25, 0.0};
   const double r[6] = {0, 1, 0, 0, 1, 0};
   run_mimo(state, c, x, r, 0.5);

@@ -1,7 +1,8 @@
 # The `afc` command: a thin front end over the layers (YAML in, files and reports out).
-add_library(afc_cli STATIC src/commands.cpp src/config.cpp src/plots.cpp src/solve_command.cpp src/yaml_json.cpp)
+add_library(afc_cli STATIC src/commands.cpp src/config.cpp src/plots.cpp src/reproduce_command.cpp
+            src/solve_command.cpp src/yaml_json.cpp)
 target_include_directories(afc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(afc_cli PUBLIC afc_tuning PRIVATE yaml-cpp)
+target_link_libraries(afc_cli PUBLIC afc_tuning afc_examples PRIVATE yaml-cpp)
 target_compile_definitions(afc_cli PRIVATE AFC_VERSION="${PROJECT_VERSION}")
 afc_set_warnings(afc_cli)
 

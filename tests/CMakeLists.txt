@@ -14,7 +14,7 @@ afc_add_test_suite(runtime_tests LABEL unit
           runtime/gp_robust_fnn_test.cpp runtime/sha256_test.cpp runtime/frozen_file_test.cpp
           runtime/blocks_test.cpp runtime/jet_test.cpp runtime/controller_facade_test.cpp
           runtime/seed_blocks_test.cpp runtime/all_schemes_test.cpp runtime/allocation_counter.cpp
-  LIBS afc_runtime_io afc_design)
+  LIBS afc_runtime_io afc_design afc_examples)
 
 # The embeddable core must build as C++17 with nothing but the standard library and Eigen.
 add_test(NAME runtime_standalone_cxx17
@@ -30,7 +30,7 @@ afc_add_test_suite(design_tests LABEL unit
           design/seed004_closed_loop_test.cpp design/seed003_closed_loop_test.cpp
           design/spr_test.cpp design/seed001_closed_loop_test.cpp
           design/seed002_closed_loop_test.cpp
-  LIBS afc_design)
+  LIBS afc_design afc_examples)
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
 
@@ -42,3 +42,7 @@ target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:a
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
                            AFC_EIGEN_INCLUDE="${EIGEN3_INCLUDE_DIR}")
 add_dependencies(integration_tests afc)
+
+# The papers' examples (afc reproduce), label `reproduction`.
+afc_add_test_suite(reproduction_tests LABEL reproduction
+  SOURCES reproduction/reproductions_test.cpp LIBS afc_examples)

@@ -9,7 +9,7 @@
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/observer_it2_fnn.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::design {
 namespace {
@@ -28,7 +28,7 @@ Scenario example2_scenario() {
 
 // specs 6.2: the printed P_c, P_o of Ex. 2 and the auxiliary vectors P_o B, P_c K_o.
 TEST(Seed001Design, PrintedLyapunovMatricesOfExampleTwo) {
-  const auto p = test::seed001_example2_params();
+  const auto p = examples::seed001_example2_params();
   EXPECT_NEAR(p.pc(0, 0), 87.0 / 26, 1e-12);
   EXPECT_NEAR(p.pc(0, 1), 1.0 / 338, 1e-14);
   EXPECT_NEAR(p.pc(1, 1), 85.0 / 4394, 1e-14);
@@ -45,7 +45,7 @@ TEST(Seed001Design, PrintedLyapunovMatricesOfExampleTwo) {
 // about +-1 over 10 s and Fig. 9 inputs within +-200 after the start.
 TEST(Seed001ExampleTwo, TracksTheSineWithBoundedParameters) {
   const PlanarArm arm(PlanarArmParams::seed001());
-  const auto params = test::seed001_example2_params();
+  const auto params = examples::seed001_example2_params();
   runtime::ObserverIt2FnnController<double> controller(params);
   const Metrics m = simulate(arm, controller, example2_scenario()).metrics;
   ASSERT_FALSE(m.diverged);
@@ -69,7 +69,7 @@ TEST(Seed001ExampleTwo, TracksTheSineWithBoundedParameters) {
 // diverges after 6.2-6.8 s for all three compensator forms, even with learning off, because the
 // dropped (P_o B)_2 e_tilde_2 part flips the sign of s; docs/reproductions.md.)
 TEST(Seed001ExampleTwo, OutputOnlyModeReadsOnlyTheOutputs) {
-  auto params = test::seed001_example2_params();
+  auto params = examples::seed001_example2_params();
   params.error_signal = runtime::ObservationErrorSignal::kOutputOnly;
   runtime::ObserverIt2FnnController<double> controller(params);
   const double nan = std::nan("");
@@ -85,16 +85,16 @@ TEST(Seed001ExampleTwo, OutputOnlyModeReadsOnlyTheOutputs) {
 }
 
 TEST(Seed001ExampleTwo, RejectsInvalidDesigns) {
-  auto p = test::seed001_example2_params();
+  auto p = examples::seed001_example2_params();
   p.channels[0].f_inputs.pop_back();
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = test::seed001_example2_params();
+  p = examples::seed001_example2_params();
   p.channels[1].theta_g0.resize(3);
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = test::seed001_example2_params();
+  p = examples::seed001_example2_params();
   p.weight_g_min = 0.0;
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
-  p = test::seed001_example2_params();
+  p = examples::seed001_example2_params();
   p.channels[0].f_inputs[0] = 6;
   EXPECT_THROW(runtime::ObserverIt2FnnController<double>{p}, std::invalid_argument);
 }

@@ -8,7 +8,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::design {
 namespace {
@@ -45,7 +45,7 @@ TEST(Seed002Reference, SumOfSinesHasThePrintedDerivatives) {
 // below allows a factor 3 for the integrator and the disturbance draw.
 TEST(Seed002CaseOne, TracksWithBoundedParametersAtAlpha03) {
   const InvertedPendulum plant(InvertedPendulumParams{});
-  runtime::HybridPetriFnnController<double> controller(test::seed002_case1_params(0.3));
+  runtime::HybridPetriFnnController<double> controller(examples::seed002_case1_params(0.3));
   SimulationOptions o;
   const Metrics m = simulate(plant, controller, case1_scenario(), o).metrics;
   ASSERT_FALSE(m.diverged);
@@ -71,7 +71,7 @@ TEST(Seed002CaseOne, TracksWithBoundedParametersAtAlpha03) {
 // tokens barely matter here (J 1.005e-3 against 0.98e-3).
 TEST(Seed002CaseOne, TokensOffStillTracks) {
   const InvertedPendulum plant(InvertedPendulumParams{});
-  auto p = test::seed002_case1_params(0.3);
+  auto p = examples::seed002_case1_params(0.3);
   p.k_a = 0.0;
   runtime::HybridPetriFnnController<double> controller(p);
   const Metrics m = simulate(plant, controller, case1_scenario()).metrics;
@@ -80,16 +80,16 @@ TEST(Seed002CaseOne, TokensOffStillTracks) {
 }
 
 TEST(Seed002CaseOne, RejectsInvalidDesigns) {
-  auto p = test::seed002_case1_params(0.3);
+  auto p = examples::seed002_case1_params(0.3);
   p.alpha = 1.5;
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = test::seed002_case1_params(0.3);
+  p = examples::seed002_case1_params(0.3);
   p.mu = 0.05;  // below eps_G
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = test::seed002_case1_params(0.3);
+  p = examples::seed002_case1_params(0.3);
   p.band_d.zeta = 2.5;
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
-  p = test::seed002_case1_params(0.3);
+  p = examples::seed002_case1_params(0.3);
   p.theta_g0 = Eigen::MatrixXd::Ones(24, 1);
   EXPECT_THROW(runtime::HybridPetriFnnController<double>{p}, std::invalid_argument);
 }

@@ -9,7 +9,7 @@
 #include "afc/design/plants/gyroscope.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::design {
 namespace {
@@ -93,7 +93,7 @@ TEST(Seed003HInfinity, SmallerRhoGivesSmallerSteadyStateError) {
 TEST(Seed003HInfinity, FuzzyNeuralPartStaysBoundedForBothLaws) {
   for (auto law : {runtime::FuzzyNeuralLaw::kComposite, runtime::FuzzyNeuralLaw::kGradient}) {
     for (double rho : {0.5, 0.1}) {
-      const double with_fn = steady_psi_error(rho, test::seed003_fuzzy_neural(law), 1e-3);
+      const double with_fn = steady_psi_error(rho, examples::seed003_fuzzy_neural(law), 1e-3);
       const double without = steady_psi_error(rho, {}, 1e-3);
       std::printf(
           "law %d, rho %.1f, T_s = 1 ms: max |psi - psi_m| on [3, 5] s with FN = %.3e, "

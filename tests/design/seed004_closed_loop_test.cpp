@@ -8,7 +8,7 @@
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::design {
 namespace {
@@ -70,7 +70,7 @@ TEST(Seed004KnownModel, MatchesTheClosedFormTransient) {
 TEST(Seed004Adaptive, TracksOnThePaperScenarioAndRespectsTheBound) {
   const PlanarArm arm(PlanarArmParams::seed004());
   for (double bound : {std::numeric_limits<double>::infinity(), 150.0, 50.0}) {
-    runtime::MimoRegularisedFuzzyController<double> controller(test::seed004_params(bound));
+    runtime::MimoRegularisedFuzzyController<double> controller(examples::seed004_params(bound));
     const Metrics m = simulate(arm, controller, paper_scenario(10.0, 1e-4)).metrics;
     ASSERT_FALSE(m.diverged) << bound;
     EXPECT_EQ(m.fault_samples, 0);

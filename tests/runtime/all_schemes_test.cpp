@@ -14,7 +14,7 @@
 #include "afc/runtime/schemes/hinf_tracking.hpp"
 #include "afc/runtime/schemes/pd_control.hpp"
 #include "runtime/allocation_counter.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::runtime {
 namespace {
@@ -49,7 +49,7 @@ SchemeUnderTest wrap(std::string name, std::shared_ptr<Scheme> s, std::vector<do
 std::vector<SchemeUnderTest> all_schemes() {
   std::vector<SchemeUnderTest> out;
   {
-    auto s = std::make_shared<GpRobustFnnController<double>>(test::seed000_smooth_params());
+    auto s = std::make_shared<GpRobustFnnController<double>>(examples::seed000_smooth_params());
     SchemeUnderTest t;
     t.name = "gp_robust_fnn";
     t.x = {0.1, 0.0};
@@ -60,15 +60,15 @@ std::vector<SchemeUnderTest> all_schemes() {
   }
   out.push_back(
       wrap("mimo_regularised_fuzzy",
-           std::make_shared<MimoRegularisedFuzzyController<double>>(test::seed004_params(150.0)),
+           std::make_shared<MimoRegularisedFuzzyController<double>>(examples::seed004_params(150.0)),
            {0.5, 0, 0.25, 0}, {0, 1, 0, 0, 1, 0}, 2));
   out.push_back(
       wrap("observer_it2_fnn",
-           std::make_shared<ObserverIt2FnnController<double>>(test::seed001_example2_params()),
+           std::make_shared<ObserverIt2FnnController<double>>(examples::seed001_example2_params()),
            {0.1, 0, -0.1, 0}, {0, 1, 0, 0, 1, 0}, 2));
   out.push_back(
       wrap("hybrid_petri_fnn",
-           std::make_shared<HybridPetriFnnController<double>>(test::seed002_case1_params(0.3)),
+           std::make_shared<HybridPetriFnnController<double>>(examples::seed002_case1_params(0.3)),
            {0.2, 0}, {0.1, 0.05, -0.1}, 1));
   out.push_back(wrap("hinf_tracking",
                      std::make_shared<HInfinityTrackingController>(HInfinityTrackingParams{}),
@@ -145,10 +145,10 @@ TEST(AllSchemes, InvalidInputsHoldAFiniteOutputRaiseAFlagAndRecover) {
 
 // Huge but valid inputs (1e8): the output limit of the output-feedback schemes still holds.
 TEST(AllSchemes, OutputLimitHoldsForExtremeValidInputs) {
-  auto p1 = test::seed001_example2_params();
+  auto p1 = examples::seed001_example2_params();
   p1.output_limit = 50.0;
   ObserverIt2FnnController<double> seed001(p1);
-  auto p2 = test::seed002_case1_params(0.3);
+  auto p2 = examples::seed002_case1_params(0.3);
   p2.output_limit = 50.0;
   HybridPetriFnnController<double> seed002(p2);
   double u[2];

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
-#include "scheme_fixtures.hpp"
+#include "afc/examples/paper_parameters.hpp"
 
 using Jet2 = ceres::Jet<double, 2>;
 template class afc::runtime::GpRobustFnnController<Jet2>;
@@ -17,7 +17,7 @@ namespace {
 // function of the first measured state.
 template <typename Scalar>
 Scalar second_output(const Scalar& x1, const Scalar& x2) {
-  GpRobustFnnController<Scalar> c(test::seed000_smooth_params());
+  GpRobustFnnController<Scalar> c(examples::seed000_smooth_params());
   const Scalar r[3] = {Scalar(0.05), Scalar(0.1), Scalar(-0.02)};
   const Scalar first[2] = {x1, x2};
   c.step(first, r);
@@ -80,7 +80,7 @@ void expect_jet_matches_differences(Make f, double a, double b) {
 }
 
 TEST(JetDerivative, Seed001StepMatchesCentralDifferences) {
-  auto p = test::seed001_example2_params();
+  auto p = examples::seed001_example2_params();
   p.smoothing = 0.05;  // tanh instead of sgn: u is differentiable in x
   p.compensator = CompensatorForm::kExact;
   const std::vector<double> x0 = {0.1, 0.2, -0.1, 0.3}, r = {0, 1, 0, 0, 1, 0};
@@ -96,7 +96,7 @@ TEST(JetDerivative, Seed001StepMatchesCentralDifferences) {
 }
 
 TEST(JetDerivative, Seed002StepMatchesCentralDifferences) {
-  auto p = test::seed002_case1_params(0.3);
+  auto p = examples::seed002_case1_params(0.3);
   p.varpi = Eigen::VectorXd::Constant(1, 0.5);  // stay inside the boundary layer (linear)
   const std::vector<double> x0 = {0.15, 0.0}, r = {0.1, 0.05, -0.1};
   auto f = [&](auto a, auto b) {

@@ -1,5 +1,6 @@
-// Parameter sets of the papers' examples shared by the closed-loop, runtime and frozen-file tests:
-// the printed values plus the specs' recommended defaults for what the papers leave out.
+// Parameter sets of the papers' examples: the printed values plus the specs' recommended defaults
+// for what the papers leave out. The reproductions (afc reproduce), the tests and the benchmarks
+// all use these, so each measures the same controller.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +12,7 @@
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
 #include "afc/runtime/schemes/observer_it2_fnn.hpp"
 
-namespace afc::test {
+namespace afc::examples {
 
 /// A small seed-000 controller (3 x 3 x 2 rules) with a smooth variable-structure term and every
 /// block adapting.
@@ -131,4 +132,18 @@ inline runtime::FuzzyNeuralPart seed003_fuzzy_neural(runtime::FuzzyNeuralLaw law
   return f;
 }
 
-}  // namespace afc::test
+/// Seed 003 (54) on the gyroscope surrogate: error gains F = (15, 75, 125), B^T P with P = P_c5
+/// solving Lambda_c5^T P + P Lambda_c5 = -I (specs 3.5), eps = 0.8, Gamma = 2.
+inline runtime::HInfinityTrackingParams seed003_params(double rho, double sample_time) {
+  runtime::HInfinityTrackingParams p;
+  p.rho = rho;
+  p.sample_time = sample_time;
+  const Eigen::Matrix3d lambda_c5 =
+      (Eigen::Matrix3d() << -15, -75, -125, 1, 0, 0, 0, 1, 0).finished();
+  const Eigen::MatrixXd pc5 =
+      design::solve_continuous_lyapunov(lambda_c5, Eigen::Matrix3d::Identity()).x;
+  p.bt_p = (Eigen::RowVector3d(1, 0, 1) * pc5).transpose();
+  return p;
+}
+
+}  // namespace afc::examples

@@ -1,0 +1,159 @@
+#include "reproduce_command.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "afc/examples/reproduction.hpp"
+#include "afc/io/atomic_file.hpp"
+#include "afc/io/input_error.hpp"
+#include "afc/io/json_field.hpp"
+#include "commands.hpp"
+#include "yaml_json.hpp"
+
+namespace afc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s)
+    out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// One gnuplot script for every figure; curves read the run CSVs by column name.
+void draw_figures(const examples::ReproductionResult& result, const std::string& dir,
+                  const std::string& title, std::ostream& log) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    throw std::runtime_error("plots: gnuplot is not installed (Debian package gnuplot-nox)");
+  std::ostringstream script;
+  script << "set datafile separator ','\nset terminal pngcairo size 1000,460 font ',10'\n"
+         << "set key autotitle columnhead\nset grid\nset xlabel 't [s]'\n";
+  std::vector<std::string> written;
+  for (const examples::Figure& f : result.figures) {
+    const std::string path = (fs::path(dir) / f.file).string();
+    script << "set output " << quoted(path) << "\nset title " << quoted(title + ": " + f.title)
+           << " noenhanced\nset ylabel " << quoted(f.y_label) << " noenhanced\nplot ";
+    for (std::size_t i = 0; i < f.curves.size(); ++i) {
+      const examples::Curve& c = f.curves[i];
+      script << (i ? ", " : "");
+      if (c.run < 0) {
+        script << c.level << " with lines dt 3 lw 1.5 title " << quoted(c.title) << " noenhanced";
+      } else {
+        const std::string csv =
+            (fs::path(dir) / ("run" + std::to_string(c.run + 1) + ".csv")).string();
+        script << quoted(csv) << " using 't':" << quoted(c.column) << " with lines lw 1.3 title "
+               << quoted(c.title) << " noenhanced";
+      }
+    }
+    script << "\n";
+    written.push_back(path);
+  }
+  const std::string script_path =
+      (fs::path(dir) / (".afc-figures-" + std::to_string(::getpid()) + ".gp")).string();
+  std::ofstream(script_path) << script.str();
+  const int status = std::system(("gnuplot " + quoted(script_path) + " 2>&1").c_str());
+  fs::remove(script_path);
+  if (status != 0)
+    throw std::runtime_error("plots: gnuplot failed (exit status " + std::to_string(status) + ")");
+  for (const auto& p : written)
+    log << "wrote " << p << "\n";
+}
+
+std::string summary_text(const examples::Reproduction& r,
+                         const examples::ReproductionResult& result) {
+  std::ostringstream s;
+  s << r.name << ": " << r.paper << "\n" << r.summary << "\n\ncases:\n";
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    const auto& m = result.runs[i].metrics;
+    s << "  run" << i + 1 << ".csv  " << result.runs[i].label << (m.diverged ? "  (DIVERGED)" : "")
+      << "\n";
+  }
+  s << "\nfindings (afc value | paper):\n";
+  for (const auto& f : result.findings) {
+    s << "  " << f.name << ": " << std::setprecision(6) << f.value << " | " << f.paper;
+    if (!f.note.empty())
+      s << "  (" << f.note << ")";
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+std::string list_reproductions() {
+  std::ostringstream s;
+  for (const auto& r : examples::reproductions())
+    s << "  " << r.name << "\n      " << r.paper << ": " << r.summary << "\n";
+  return s.str();
+}
+
+int run_reproduce(const std::string& config_path, const std::string& out_dir, bool plots,
+                  std::ostream& log) {
+  const nlohmann::json tree = load_yaml_as_json(config_path);
+  const io::JsonField root(tree, config_path);
+  root.require_only({"format", "version", "name", "reproduction", "options"});
+  if (root.at("format").string() != "afc-reproduce")
+    root.at("format").fail("must be 'afc-reproduce'");
+  if (root.at("version").integer() != 1)
+    root.at("version").fail("unsupported version (this afc reads version 1)");
+  const std::string name = root.at("reproduction").string();
+  const examples::Reproduction* reproduction = nullptr;
+  try {
+    reproduction = &examples::find_reproduction(name);
+  } catch (const std::invalid_argument& e) {
+    root.at("reproduction").fail(e.what());
+  }
+  const nlohmann::json empty = nlohmann::json::object();
+  const io::JsonField options =
+      root.has("options") ? root.at("options") : io::JsonField(empty, config_path, "options");
+  if (!options.json().is_object())
+    options.fail("must be a mapping");
+  log << "running " << reproduction->name << " (" << reproduction->paper << ")\n";
+  const examples::ReproductionResult result = reproduction->run(options);
+
+  fs::create_directories(out_dir);
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    io::write_file_atomically(
+        (fs::path(out_dir) / ("run" + std::to_string(i + 1) + ".csv")).string(),
+        result.runs[i].trace.to_csv());
+  }
+  nlohmann::json findings = nlohmann::json::array();
+  for (const auto& f : result.findings)
+    findings.push_back({{"name", f.name}, {"afc", f.value}, {"paper", f.paper}, {"note", f.note}});
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    const auto& m = result.runs[i].metrics;
+    runs.push_back({{"file", "run" + std::to_string(i + 1) + ".csv"},
+                    {"label", result.runs[i].label},
+                    {"diverged", m.diverged},
+                    {"ise", m.ise},
+                    {"max_abs_u", m.max_abs_u},
+                    {"max_error_after_transient", m.max_error_after_transient}});
+  }
+  const nlohmann::json doc = {{"reproduction", reproduction->name},
+                              {"paper", reproduction->paper},
+                              {"runs", runs},
+                              {"findings", findings}};
+  io::write_file_atomically((fs::path(out_dir) / "findings.json").string(), doc.dump(2) + "\n");
+  const std::string summary = summary_text(*reproduction, result);
+  io::write_file_atomically((fs::path(out_dir) / "summary.txt").string(), summary);
+  if (plots)
+    draw_figures(result, out_dir, reproduction->name, log);
+  log << summary;
+  bool diverged = false;
+  for (const auto& r : result.runs)
+    diverged = diverged || r.metrics.diverged;
+  return diverged ? kExitFailure : kExitOk;
+}
+
+}  // namespace afc::cli

@@ -1,0 +1,20 @@
+// afc reproduce CONFIG --out DIR: runs one of the papers' examples (afc::examples) and writes its
+// traces, the paper-versus-afc numbers and the figures.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace afc::cli {
+
+/// CONFIG is YAML: `format: afc-reproduce`, `version: 1`, `reproduction: NAME` and an optional
+/// `options` object for that reproduction. Everything is computed before anything is written;
+/// then DIR receives run<k>.csv (one per case), findings.json, summary.txt and, with `plots`,
+/// the PNG figures. Throws io::InputError for bad input (nothing written). Returns the exit code.
+int run_reproduce(const std::string& config_path, const std::string& out_dir, bool plots,
+                  std::ostream& log);
+
+/// The names and one-line summaries of the registered reproductions.
+std::string list_reproductions();
+
+}  // namespace afc::cli

@@ -1,0 +1,47 @@
+// Shared pieces of the reproductions (not installed).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "afc/design/plants/plant.hpp"
+#include "afc/design/sim/simulator.hpp"
+#include "afc/examples/reproduction.hpp"
+
+namespace afc::examples::detail {
+
+Reproduction seed000_parameter_drift();
+Reproduction seed000_pendulum_robustness();
+Reproduction seed001_two_link_robot();
+Reproduction seed002_pendulum_alpha_sweep();
+Reproduction seed003_gyroscope();
+Reproduction seed004_two_link_robot();
+
+/// Simulates with a trace every `trace_every` samples and labels the run.
+template <typename Controller>
+Run simulate_run(const std::string& label, const design::Plant& plant, Controller& controller,
+                 const design::Scenario& scenario, long trace_every) {
+  design::SimulationOptions o;
+  o.record_trace = true;
+  o.trace_every = trace_every;
+  design::SimulationResult r = design::simulate(plant, controller, scenario, o);
+  return Run{label, std::move(r.trace), std::move(r.metrics)};
+}
+
+/// Index of `name` in the trace columns (throws std::logic_error when absent).
+std::size_t column(const design::Trace& trace, const std::string& name);
+
+/// Max |column| over rows with t >= from.
+double max_abs(const design::Trace& trace, const std::string& name, double from = 0.0);
+double max_value(const design::Trace& trace, const std::string& name, double from = 0.0);
+double min_value(const design::Trace& trace, const std::string& name, double from = 0.0);
+
+/// Appends a column `name` = (1/2) int_0^t sum_i e_i^2 dt (trapezoid over the recorded rows).
+void append_running_cost(design::Trace& trace, const std::vector<std::string>& errors,
+                         const std::string& name);
+
+/// Curves of `column` for every run, titled "<label>".
+std::vector<Curve> per_run(const std::vector<Run>& runs, const std::string& column);
+
+}  // namespace afc::examples::detail

@@ -1,0 +1,25 @@
+#include <stdexcept>
+
+#include "common.hpp"
+
+namespace afc::examples {
+
+const std::vector<Reproduction>& reproductions() {
+  static const std::vector<Reproduction> all = {
+      detail::seed000_parameter_drift(), detail::seed000_pendulum_robustness(),
+      detail::seed001_two_link_robot(),  detail::seed002_pendulum_alpha_sweep(),
+      detail::seed003_gyroscope(),       detail::seed004_two_link_robot()};
+  return all;
+}
+
+const Reproduction& find_reproduction(const std::string& name) {
+  std::string known;
+  for (const Reproduction& r : reproductions()) {
+    if (r.name == name)
+      return r;
+    known += (known.empty() ? "" : ", ") + r.name;
+  }
+  throw std::invalid_argument("unknown reproduction '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace afc::examples

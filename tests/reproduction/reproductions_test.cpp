@@ -1,0 +1,105 @@
+// The papers' examples as afc runs them (afc::examples, the code behind `afc reproduce`): the
+// checkable numbers and the qualitative claims that afc's own runs support. Claims afc cannot
+// reproduce are not asserted; docs/reproductions.md reports them with afc's values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "afc/examples/reproduction.hpp"
+
+namespace afc::examples {
+namespace {
+
+struct Outcome {
+  ReproductionResult result;
+  std::map<std::string, double> value;
+};
+
+Outcome reproduce(const std::string& name,
+                  const nlohmann::json& options = nlohmann::json::object()) {
+  const io::JsonField field(options, "test", "options");
+  Outcome o{find_reproduction(name).run(field), {}};
+  for (const Finding& f : o.result.findings) {
+    o.value[f.name] = f.value;
+    std::printf("  %-60s %12.6g | %s\n", f.name.c_str(), f.value, f.paper.c_str());
+  }
+  return o;
+}
+
+TEST(Reproduction, UnknownNamesAndOptionsAreRejected) {
+  EXPECT_THROW(find_reproduction("seed009"), std::invalid_argument);
+  const nlohmann::json bad = {{"alphas", {0.3, 1.5}}};
+  EXPECT_THROW(
+      find_reproduction("seed002_pendulum_alpha_sweep").run(io::JsonField(bad, "test", "options")),
+      io::InputError);
+  const nlohmann::json typo = {{"alpha", {0.3}}};
+  EXPECT_THROW(
+      find_reproduction("seed002_pendulum_alpha_sweep").run(io::JsonField(typo, "test", "options")),
+      io::InputError);
+}
+
+// Seed 000 Example 1: a_hat_i = (1/2)(1+t)^(1/7) under the gradient law; the projection bounds it.
+TEST(Reproduction, Seed000ParameterDrift) {
+  const Outcome o = reproduce("seed000_parameter_drift");
+  const double closed = std::sqrt(0.5) * std::pow(1001.0, 1.0 / 7.0);
+  EXPECT_NEAR(o.value.at("||a_hat(1000)||, gradient (27)"), closed, 1e-6 * closed);
+  EXPECT_GT(closed, 1.5);  // the drift passes the bound within the run
+  EXPECT_LE(o.value.at("max ||a_hat|| over the run, generalized projection (33)"),
+            1.5 * (1 + 1e-6));
+}
+
+// Seed 000 Example 2: the robust term beats the same adaptive law without it under 0.3 sin 10t.
+TEST(Reproduction, Seed000RobustTermBeatsTheNonRobustBaseline) {
+  const Outcome o = reproduce("seed000_pendulum_robustness");
+  EXPECT_LT(o.value.at("max |e| for t >= 2 s, robust, y_f = 20"),
+            o.value.at("max |e| for t >= 2 s, non-robust, y_f = 0"));
+  EXPECT_LT(o.value.at("ISE, robust, y_f = 20"), o.value.at("ISE, non-robust, y_f = 0"));
+}
+
+// Seed 001 Example 2: the robust and exact compensators track sin t (Fig. 8: errors within ~1).
+TEST(Reproduction, Seed001TwoLinkTracks) {
+  const Outcome o = reproduce("seed001_two_link_robot");
+  for (const char* form : {"robust", "exact"}) {
+    const std::string tag = std::string(", compensator ") + form;
+    EXPECT_EQ(o.value.at("diverged" + tag), 0.0) << form;
+    EXPECT_LT(o.value.at("max |e_i| for t >= 5 s" + tag), 0.2) << form;
+  }
+}
+
+// Seed 002 case 1: every alpha tracks with J(20) of order 1e-3 (the Fig. 8 axis read as x10^-3).
+TEST(Reproduction, Seed002AlphaSweepTracks) {
+  const Outcome o = reproduce("seed002_pendulum_alpha_sweep");
+  for (const examples::Run& r : o.result.runs) {
+    EXPECT_FALSE(r.metrics.diverged) << r.label;
+    EXPECT_LT(0.5 * r.metrics.ise, 5e-3) << r.label;
+    EXPECT_LT(r.metrics.max_abs_u, 100.0) << r.label;  // Fig. 7's axis
+  }
+}
+
+// Seed 003: a smaller rho gives a smaller steady-state psi error, with and without the FN part.
+TEST(Reproduction, Seed003SmallerRhoGivesSmallerError) {
+  const Outcome o = reproduce("seed003_gyroscope");
+  for (const char* part : {"without FN (54)", "with FN (55)"}) {
+    const std::string key = "max |psi - psi_m| on [3, 5] s, rho = ";
+    EXPECT_LT(o.value.at(key + "0.1, " + part), o.value.at(key + "0.5, " + part)) << part;
+  }
+}
+
+// Seed 004: |u| <= u_M for every bound, and the bounded runs still track.
+TEST(Reproduction, Seed004BoundsHoldAndTrack) {
+  const Outcome o = reproduce("seed004_two_link_robot");
+  for (int bound : {150, 100, 50}) {
+    const std::string tag = " (u_M = " + std::to_string(bound) + ")";
+    EXPECT_LE(o.value.at("max u" + tag), bound);
+    EXPECT_GE(o.value.at("min u" + tag), -bound);
+    EXPECT_LT(o.value.at("max |e_i| for t >= 5 s" + tag), 1e-2);
+  }
+  EXPECT_LT(o.value.at("max |e_i| for t >= 5 s (no bound)"), 1e-3);
+}
+
+}  // namespace
+}  // namespace afc::examples
