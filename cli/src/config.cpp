@@ -17,14 +17,20 @@ using io::JsonField;
 
 design::Signal read_signal(const JsonField& f) {
   f.require_only(
-      {"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold", "terms"});
+      {"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold", "terms", "rate"});
   design::Signal s;
   static const design::Signal::Shape kShapes[] = {
       design::Signal::Shape::kConstant, design::Signal::Shape::kSine,
       design::Signal::Shape::kSquare,   design::Signal::Shape::kUniform,
-      design::Signal::Shape::kGaussian, design::Signal::Shape::kSum};
+      design::Signal::Shape::kGaussian, design::Signal::Shape::kSum,
+      design::Signal::Shape::kExponential};
   s.shape =
-      kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian", "sum"})];
+      kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian", "sum", "exponential"})];
+  if (auto v = f.find("rate")) {
+    if (s.shape != design::Signal::Shape::kExponential)
+      v->fail("only a signal of shape exponential has a rate");
+    s.rate = v->number();
+  }
   if (s.shape == design::Signal::Shape::kSum) {
     const JsonField terms = f.at("terms");
     if (terms.size() == 0)
@@ -54,7 +60,8 @@ design::Signal read_signal(const JsonField& f) {
 }
 
 nlohmann::json signal_to_json(const design::Signal& s) {
-  static const char* kNames[] = {"constant", "sine", "square", "uniform", "gaussian", "sum"};
+  static const char* kNames[] = {"constant", "sine",  "square",     "uniform",
+                                 "gaussian", "sum",   "exponential"};
   nlohmann::json j = {{"shape", kNames[static_cast<int>(s.shape)]},
                       {"amplitude", s.amplitude},
                       {"angular_frequency", s.angular_frequency},
@@ -64,6 +71,8 @@ nlohmann::json signal_to_json(const design::Signal& s) {
     j["seed"] = s.seed;
     j["hold"] = s.hold;
   }
+  if (s.shape == design::Signal::Shape::kExponential)
+    j["rate"] = s.rate;
   if (s.shape == design::Signal::Shape::kSum) {
     j["terms"] = nlohmann::json::array();
     for (const auto& term : s.terms)

@@ -13,7 +13,9 @@ namespace afc::examples::detail {
 
 Reproduction seed000_parameter_drift();
 Reproduction seed000_pendulum_robustness();
+Reproduction seed001_flexible_joint();
 Reproduction seed001_two_link_robot();
+Reproduction seed001_type1_vs_type2();
 Reproduction seed002_pendulum_alpha_sweep();
 Reproduction seed003_gyroscope();
 Reproduction seed004_two_link_robot();

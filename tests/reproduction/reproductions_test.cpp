@@ -70,6 +70,26 @@ TEST(Reproduction, Seed001TwoLinkTracks) {
   }
 }
 
+// Seed 001 Example 1: the flexible joint tracks the prefiltered sine with |u| inside Fig. 5's axis
+// after the first second (the start is observer peaking), for both gain sets (specs A2).
+TEST(Reproduction, Seed001FlexibleJointTracks) {
+  for (const char* gains : {"text", "printed_p"}) {
+    const Outcome o = reproduce("seed001_flexible_joint", {{"gains", gains}});
+    EXPECT_EQ(o.value.at("diverged"), 0.0) << gains;
+    EXPECT_LT(o.value.at("max |e| for t >= 10 s"), 0.05) << gains;
+    EXPECT_LT(o.value.at("max |u| for t >= 1 s"), 500.0) << gains;
+  }
+}
+
+// Seed 001 Table 1: afc's sums are reported (docs/reproductions.md); asserted is only that every
+// case runs to the end. The paper's type-2-is-better claim is checked cell by cell in the docs,
+// not here: the table's own cells disagree with it in 3 of 8 rows.
+TEST(Reproduction, Seed001TableOneRuns) {
+  const Outcome o = reproduce("seed001_type1_vs_type2");
+  for (const examples::Run& r : o.result.runs)
+    EXPECT_FALSE(r.metrics.diverged) << r.label;
+}
+
 // Seed 002 case 1: every alpha tracks with J(20) of order 1e-3 (the Fig. 8 axis read as x10^-3).
 TEST(Reproduction, Seed002AlphaSweepTracks) {
   const Outcome o = reproduce("seed002_pendulum_alpha_sweep");

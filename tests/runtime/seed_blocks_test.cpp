@@ -134,8 +134,8 @@ TEST(Seed001St2fnn, GoldenVector) {
   const double z[4] = {0.3, -0.2, 0.1, 0.5};
   std::vector<double> grad(20);
   const double y = net.evaluate(z, theta.data(), grad.data());
-  EXPECT_NEAR(net.upper_firing().sum(), 1.6986185972, 1e-10);
-  EXPECT_NEAR(net.lower_firing().sum(), 0.3213613202, 1e-10);
+  EXPECT_NEAR(net.upper_firing().sum() * net.firing_scale(), 1.6986185972, 1e-10);
+  EXPECT_NEAR(net.lower_firing().sum() * net.firing_scale(), 0.3213613202, 1e-10);
   EXPECT_NEAR(net.right_output(), 0.5393582529, 1e-10);
   EXPECT_NEAR(net.left_output(), 0.2381179080, 1e-10);
   EXPECT_NEAR(y, 0.3887380804, 1e-10);
@@ -272,6 +272,29 @@ TEST(GainGuards, DivisorsStayAwayFromZero) {
   EXPECT_EQ(mu_switch_guard(0.3, 0.5, 0.1), 0.3);
   for (double g = -0.1; g <= 0.1; g += 0.001)
     EXPECT_GE(mu_switch_guard(g, 0.5, 0.1), 0.4 - 1e-15);
+}
+
+// Far outside the sets every true firing strength underflows; the rescaled network still returns
+// a convex combination of its weights (its defining property, specs 3.8) with q = 1 too.
+TEST(Seed001St2fnn, FarInputsStayFiniteAndConvex) {
+  const PairPartition pair{{-1, 0, 1}, {-1, 0, 1}, {0.4, 0.4, 0.4}, {0.8, 0.8, 0.8}};
+  SimplifiedIntervalFnn<double> net({pair, pair});
+  std::vector<double> theta(20);
+  for (int j = 0; j < 18; ++j)
+    theta[static_cast<std::size_t>(j)] = -3.0 + 0.35 * j;
+  double gradient[20];
+  for (double q : {0.0, 0.5, 1.0}) {
+    theta[18] = theta[19] = q;
+    for (double far : {5.0, 60.0, 1e4}) {
+      const double z[4] = {far, -far, 0.3, far};
+      const double y = net.evaluate(z, theta.data(), gradient);
+      ASSERT_TRUE(std::isfinite(y)) << far << " q " << q;
+      EXPECT_GE(y, -3.0 - 1e-12);
+      EXPECT_LE(y, -3.0 + 0.35 * 17 + 1e-12);
+      for (double g : gradient)
+        EXPECT_TRUE(std::isfinite(g));
+    }
+  }
 }
 
 TEST(Seed001Compensator, FormsAndBounds) {

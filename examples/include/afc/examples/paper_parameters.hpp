@@ -37,34 +37,64 @@ inline runtime::GpRobustFnnParams seed000_smooth_params() {
   return p;
 }
 
-/// Seed 001 Ex. 2 (two-link arm): K_c = [169, 26], K_o = [80, 1600], P from Q = I, 2-D sets
-/// {-1, 0, 1} with widths 0.4 / 0.8, u-sets {-20, 0, 20} / 8.49 (specs A17), g weights at the
-/// nominal g_i(q2 = 0), robust compensator.
-inline runtime::ObserverIt2FnnParams seed001_example2_params() {
+/// A seed-001 pair set: N centres evenly spread on [-1, 1] on the diagonal (specs A11), interval
+/// widths [narrow, wide] (type 1 when equal).
+inline runtime::PairPartition seed001_pair(int sets, double narrow, double wide) {
+  runtime::PairPartition p;
+  for (int k = 0; k < sets; ++k) {
+    const double c = sets == 1 ? 0.0 : -1.0 + 2.0 * k / (sets - 1);
+    p.centre_p.push_back(c);
+    p.centre_q.push_back(c);
+    p.narrow.push_back(narrow);
+    p.wide.push_back(wide);
+  }
+  return p;
+}
+
+/// theta = [w_r, w_l, q_r, q_l] with every weight `w` and q = 1/2 (specs A19).
+inline Eigen::VectorXd seed001_theta(std::size_t rules, double w) {
+  Eigen::VectorXd t = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(2 * rules + 2), w);
+  t.tail(2).setConstant(0.5);
+  return t;
+}
+
+/// Companion and observer Lyapunov matrices for gains kc (last row -kc^T) and ko (first column
+/// -ko), Q_c = Q_o = q I.
+inline void seed001_lyapunov(runtime::ObserverIt2FnnParams& p, double q) {
+  const Eigen::Index n = p.kc.size();
+  Eigen::MatrixXd ac = Eigen::MatrixXd::Zero(n, n), ao = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+    ac(i, i + 1) = ao(i, i + 1) = 1.0;
+  ac.row(n - 1) = -p.kc.transpose();
+  ao.col(0) = -p.ko;
+  p.pc = design::solve_continuous_lyapunov(ac, q * Eigen::MatrixXd::Identity(n, n)).x;
+  p.po = design::solve_continuous_lyapunov(ao, q * Eigen::MatrixXd::Identity(n, n)).x;
+}
+
+/// Seed 001 Ex. 2 (two-link arm): K_c = [169, 26], K_o = [80, 1600], P from Q = I, `sets` 2-D sets
+/// per pair with widths [narrow, wide] (design sections: 3 sets, 0.4 / 0.8), u-sets
+/// {-20, 0, 20} / 8.49 (specs A17), g weights at the nominal g_i(q2 = 0), robust compensator.
+inline runtime::ObserverIt2FnnParams seed001_example2_params(int sets = 3, double narrow = 0.4,
+                                                             double wide = 0.8) {
   runtime::ObserverIt2FnnParams p;
   p.subsystems = 2;
   p.order = 2;
   p.sample_time = 1e-3;
   p.kc = Eigen::Vector2d(169, 26);
   p.ko = Eigen::Vector2d(80, 1600);
-  Eigen::Matrix2d ac, ao;
-  ac << 0, 1, -169, -26;
-  ao << -80, 1, -1600, 0;
-  p.pc = design::solve_continuous_lyapunov(ac, Eigen::Matrix2d::Identity()).x;
-  p.po = design::solve_continuous_lyapunov(ao, Eigen::Matrix2d::Identity()).x;
-  const runtime::PairPartition pair{{-1, 0, 1}, {-1, 0, 1}, {0.4, 0.4, 0.4}, {0.8, 0.8, 0.8}};
+  seed001_lyapunov(p, 1.0);
+  const runtime::PairPartition pair = seed001_pair(sets, narrow, wide);
   const runtime::PairPartition input{{-20, 0, 20}, {}, {8.49, 8.49, 8.49}, {8.49, 8.49, 8.49}};
   const double nominal_g[2] = {0.795799, 4.445370};  // g_i at q2 = 0 (specs 8.2)
+  const std::size_t pair_rules = static_cast<std::size_t>(sets * sets);
   for (int i = 0; i < 2; ++i) {
     runtime::ObserverIt2FnnChannel c;
     c.f_sets = {pair, pair, input};
     c.f_inputs = {0, 1, 2, 3, 4 + (1 - i)};  // both state estimates and the other link's u
     c.g_sets = {pair, pair};
     c.g_inputs = {0, 1, 2, 3};
-    c.theta_f0 = Eigen::VectorXd::Zero(2 * 27 + 2);
-    c.theta_f0.tail(2).setConstant(0.5);
-    c.theta_g0 = Eigen::VectorXd::Constant(2 * 9 + 2, nominal_g[i]);
-    c.theta_g0.tail(2).setConstant(0.5);
+    c.theta_f0 = seed001_theta(3 * pair_rules, 0.0);
+    c.theta_g0 = seed001_theta(pair_rules, nominal_g[i]);
     p.channels.push_back(c);
   }
   p.gamma_f = p.gamma_g = 10.0;
@@ -72,6 +102,66 @@ inline runtime::ObserverIt2FnnParams seed001_example2_params() {
   p.eps = 1e-3;
   p.weight_g_min = 0.3;
   p.weight_g_max = 8.0;
+  p.compensator = runtime::CompensatorForm::kRobust;
+  return p;
+}
+
+/// Seed 001 Ex. 1 (flexible joint, z coordinates, g = 1 known): pairs (z1, z2), (z3, z4) with 3
+/// sets, Q_c = Q_o = 1e-3 I, gamma_Ef = gamma_d = 0.5, gamma_f = 0.1, compensator (52) (tanh,
+/// literal). `printed_p`: the gains the printed P matrices imply (poles -8, -8, -9, -9 and -25),
+/// else the text's (poles -10 and -20); specs A2.
+inline runtime::ObserverIt2FnnParams seed001_example1_params(bool printed_p) {
+  runtime::ObserverIt2FnnParams p;
+  p.subsystems = 1;
+  p.order = 4;
+  p.sample_time = 1e-3;
+  p.kc = printed_p ? Eigen::Vector4d(5184, 2448, 433, 34) : Eigen::Vector4d(10000, 4000, 600, 40);
+  p.ko = printed_p ? Eigen::Vector4d(100, 3750, 62500, 390625)
+                   : Eigen::Vector4d(80, 2400, 32000, 160000);
+  seed001_lyapunov(p, 1e-3);
+  runtime::ObserverIt2FnnChannel c;
+  const runtime::PairPartition pair = seed001_pair(3, 0.4, 0.8);
+  c.f_sets = {pair, pair};
+  c.f_inputs = {0, 1, 2, 3};
+  c.theta_f0 = seed001_theta(9, 0.0);
+  c.known_g = 1.0;
+  p.channels.push_back(c);
+  p.gamma_f = 0.1;
+  p.gamma_ef = 0.5;
+  p.gamma_d = 0.5;
+  p.gamma_eg = 0.0;
+  p.eps = 1e-3;
+  p.compensator = runtime::CompensatorForm::kLiteral;
+  p.smoothing = 1.0;  // tanh(s), eq. (52)
+  return p;
+}
+
+/// Seed 001 Ex. 3 (coupled pendulums, g_i = 1 / (c m l^2) = 0.2 known): K_c = [10000, 200],
+/// K_o = [1100, 302500], Q = I, f_i over both pairs, gamma_f = 5, gamma_Ef = 0.05, gamma_d = 0.05
+/// (not given; specs A18).
+inline runtime::ObserverIt2FnnParams seed001_example3_params(int sets = 3, double narrow = 0.4,
+                                                             double wide = 0.8) {
+  runtime::ObserverIt2FnnParams p;
+  p.subsystems = 2;
+  p.order = 2;
+  p.sample_time = 1e-3;
+  p.kc = Eigen::Vector2d(10000, 200);
+  p.ko = Eigen::Vector2d(1100, 302500);
+  seed001_lyapunov(p, 1.0);
+  const runtime::PairPartition pair = seed001_pair(sets, narrow, wide);
+  for (int i = 0; i < 2; ++i) {
+    runtime::ObserverIt2FnnChannel c;
+    c.f_sets = {pair, pair};
+    c.f_inputs = {0, 1, 2, 3};
+    c.theta_f0 = seed001_theta(static_cast<std::size_t>(sets * sets), 0.0);
+    c.known_g = 0.2;
+    p.channels.push_back(c);
+  }
+  p.gamma_f = 5.0;
+  p.gamma_ef = 0.05;
+  p.gamma_d = 0.05;
+  p.gamma_eg = 0.0;
+  p.eps = 1e-3;
   p.compensator = runtime::CompensatorForm::kRobust;
   return p;
 }

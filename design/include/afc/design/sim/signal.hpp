@@ -16,10 +16,12 @@ namespace afc::design {
 ///   kUniform:   offset + amplitude * U[-1, 1], a fresh draw held for `hold` seconds
 ///   kGaussian:  offset + amplitude * N(0, 1) (amplitude = standard deviation), held likewise
 ///   kSum:       offset + the sum of `terms` (e.g. seed 002's 0.1 sin(0.5 t) + 0.1 cos t)
+///   kExponential: offset + amplitude exp(rate t) (with a sine, the exact output of a first-order
+///               prefilter driven by a sine, seed 001 Ex. 1)
 /// The random shapes are counter-based: the value on [k hold, (k+1) hold) is a hash of (seed, k),
 /// so it is a pure function of t: any evaluation order, RK4 stage or thread gives the same signal.
 struct Signal {
-  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian, kSum };
+  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian, kSum, kExponential };
   Shape shape = Shape::kConstant;
   double amplitude = 0.0;
   double angular_frequency = 1.0;  ///< omega [rad/s]
@@ -28,6 +30,7 @@ struct Signal {
   std::uint64_t seed = 1;       ///< random shapes
   double hold = 1e-3;           ///< random shapes: how long each draw is held [s]
   std::vector<Signal> terms{};  ///< kSum only
+  double rate = 0.0;            ///< kExponential only [1/s]
 
   /// offset + sum of the given terms.
   static Signal sum(std::vector<Signal> parts, double offset = 0.0) {
@@ -47,6 +50,8 @@ struct Signal {
     switch (shape) {
       case Shape::kConstant:
         return order == 0 ? offset : 0.0;
+      case Shape::kExponential:
+        return (order == 0 ? offset : 0.0) + amplitude * std::pow(rate, order) * std::exp(rate * t);
       case Shape::kSum: {
         double v = order == 0 ? offset : 0.0;
         for (const Signal& term : terms)
@@ -92,7 +97,7 @@ struct Signal {
       }
       return true;
     }
-    return shape == Shape::kConstant || shape == Shape::kSine;
+    return shape == Shape::kConstant || shape == Shape::kSine || shape == Shape::kExponential;
   }
 
  private:

@@ -73,9 +73,15 @@ class SimplifiedIntervalFnn {
   /// 2M + 2
   std::size_t parameter_count() const { return 2 * rules_ + 2; }
 
-  /// Upper and lower firing strengths of the last evaluate().
+  /// Upper and lower firing strengths of the last evaluate(), divided by firing_scale() (the
+  /// product over the pairs of each pair's largest upper membership; see evaluate()).
   const Vector& upper_firing() const { return upper_; }
   const Vector& lower_firing() const { return lower_; }
+  /// The true firing strengths are upper_firing() * firing_scale() (may underflow to 0 far out).
+  Scalar firing_scale() const {
+    using std::exp;
+    return exp(log_scale_);
+  }
 
   /// Evaluates y for inputs z = [x_p1, x_q1, x_p2, x_q2, ...] (one value for a single-input set)
   /// and parameters theta; writes
@@ -83,6 +89,7 @@ class SimplifiedIntervalFnn {
   Scalar evaluate(const Scalar* z, const Scalar* theta, Scalar* gradient) noexcept {
     using std::exp;
     std::size_t offset = 0, input = 0;
+    log_scale_ = Scalar(0);
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       const PairPartition& p = pairs_[k];
       for (std::size_t j = 0; j < p.size(); ++j) {
@@ -93,9 +100,24 @@ class SimplifiedIntervalFnn {
           r2 += dq * dq;
         }
         upper_sets_[static_cast<Eigen::Index>(offset + j)] =
-            exp(-r2 / Scalar(2.0 * p.wide[j] * p.wide[j]));
+            -r2 / Scalar(2.0 * p.wide[j] * p.wide[j]);
         lower_sets_[static_cast<Eigen::Index>(offset + j)] =
-            exp(-r2 / Scalar(2.0 * p.narrow[j] * p.narrow[j]));
+            -r2 / Scalar(2.0 * p.narrow[j] * p.narrow[j]);
+      }
+      // Divide the set's upper and lower memberships by the same factor, its largest upper
+      // membership (done in the log domain): the type reduction is a ratio of sums homogeneous in
+      // the memberships, so its value is unchanged, but the largest rule product is 1 and no
+      // input, however far outside the sets, makes every firing strength underflow.
+      Scalar largest = upper_sets_[static_cast<Eigen::Index>(offset)];
+      for (std::size_t j = 1; j < p.size(); ++j) {
+        if (upper_sets_[static_cast<Eigen::Index>(offset + j)] > largest)
+          largest = upper_sets_[static_cast<Eigen::Index>(offset + j)];
+      }
+      log_scale_ += largest;
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        const auto at = static_cast<Eigen::Index>(offset + j);
+        upper_sets_[at] = exp(upper_sets_[at] - largest);
+        lower_sets_[at] = exp(lower_sets_[at] - largest);
       }
       offset += p.size();
       input += p.arity();
@@ -136,19 +158,29 @@ class SimplifiedIntervalFnn {
       sum_u_wl += zu * w_l[j];
       sum_l_wl += zl * w_l[j];
     }
-    const Scalar d_r = q_r * sum_l + (Scalar(1) - q_r) * sum_u;
-    const Scalar d_l = q_l * sum_u + (Scalar(1) - q_l) * sum_l;
-    const Scalar y_r = (q_r * sum_l_wr + (Scalar(1) - q_r) * sum_u_wr) / d_r;
-    const Scalar y_l = (q_l * sum_u_wl + (Scalar(1) - q_l) * sum_l_wl) / d_l;
+    // Far outside the sets the lower memberships can all underflow although the upper ones do not
+    // (lower = upper^(wide/narrow)^2). A weight q = 1 on the lower sums would then give 0/0; the
+    // lower sums carry no information there, so that side falls back to its q = 0 limit (the
+    // upper memberships alone) and its q gradient is 0.
+    const bool lower_vanished = !(sum_l > Scalar(0));
+    const Scalar qr = lower_vanished ? Scalar(0) : q_r, ql = lower_vanished ? Scalar(1) : q_l;
+    const Scalar d_r = qr * sum_l + (Scalar(1) - qr) * sum_u;
+    const Scalar d_l = ql * sum_u + (Scalar(1) - ql) * sum_l;
+    const Scalar y_r = (qr * sum_l_wr + (Scalar(1) - qr) * sum_u_wr) / d_r;
+    const Scalar y_l = (ql * sum_u_wl + (Scalar(1) - ql) * sum_l_wl) / d_l;
     if (gradient != nullptr) {
       for (std::size_t j = 0; j < m; ++j) {
         const Scalar zu = upper_[static_cast<Eigen::Index>(j)],
                      zl = lower_[static_cast<Eigen::Index>(j)];
-        gradient[j] = Scalar(0.5) * (q_r * zl + (Scalar(1) - q_r) * zu) / d_r;
-        gradient[m + j] = Scalar(0.5) * (q_l * zu + (Scalar(1) - q_l) * zl) / d_l;
+        gradient[j] = Scalar(0.5) * (qr * zl + (Scalar(1) - qr) * zu) / d_r;
+        gradient[m + j] = Scalar(0.5) * (ql * zu + (Scalar(1) - ql) * zl) / d_l;
       }
-      gradient[2 * m] = Scalar(0.5) * (sum_l_wr * sum_u - sum_u_wr * sum_l) / (d_r * d_r);
-      gradient[2 * m + 1] = Scalar(0.5) * (sum_u_wl * sum_l - sum_l_wl * sum_u) / (d_l * d_l);
+      gradient[2 * m] = lower_vanished
+                            ? Scalar(0)
+                            : Scalar(0.5) * (sum_l_wr * sum_u - sum_u_wr * sum_l) / (d_r * d_r);
+      gradient[2 * m + 1] = lower_vanished
+                                ? Scalar(0)
+                                : Scalar(0.5) * (sum_u_wl * sum_l - sum_l_wl * sum_u) / (d_l * d_l);
     }
     y_r_ = y_r;
     y_l_ = y_l;
@@ -162,7 +194,7 @@ class SimplifiedIntervalFnn {
   std::vector<PairPartition> pairs_;
   std::size_t rules_ = 0, inputs_ = 0;
   Vector upper_sets_, lower_sets_, upper_, lower_;
-  Scalar y_r_ = Scalar(0), y_l_ = Scalar(0);
+  Scalar y_r_ = Scalar(0), y_l_ = Scalar(0), log_scale_ = Scalar(0);
 };
 
 }  // namespace afc::runtime
