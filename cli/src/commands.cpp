@@ -173,8 +173,9 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   io::save_frozen_file(run.params_path, f);
   if (plots) {
     std::vector<double> bounds;
-    for (Eigen::Index k = 0; k < f.controller.radii.size(); ++k)
-      bounds.push_back(f.controller.zeta * f.controller.radii[k]);
+    const runtime::GpRobustFnnParams& c = o.best.design.params;
+    for (Eigen::Index k = 0; k < c.radii.size(); ++k)
+      bounds.push_back(c.zeta * c.radii[k]);
     for (const auto& path : write_plots((std::filesystem::path(out_dir) / "trace.csv").string(),
                                         out_dir, o.best.trace.columns, bounds, config.name)) {
       log << "wrote " << path << "\n";
@@ -188,19 +189,26 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
 Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   Replay replay;
   replay.frozen = io::load_frozen_file(params_path);
+  if (replay.frozen.scheme != "gp_robust_fnn") {
+    throw io::InputError(params_path, "scheme",
+                         "afc simulate replays gp_robust_fnn files only (this file holds '" +
+                             replay.frozen.scheme + "')");
+  }
+  const runtime::GpRobustFnnParams& frozen =
+      io::parameters<runtime::GpRobustFnnParams>(replay.frozen, params_path);
   const io::JsonField scenario(replay.frozen.scenario, params_path, "scenario");
   scenario.require_only({"plant", "simulation", "cost"});
   const auto plant = read_plant(scenario.at("plant"));
   design::Scenario s = read_scenario(scenario.at("simulation"));
-  s.sample_time = replay.frozen.controller.sample_time;
+  s.sample_time = frozen.sample_time;
   const std::string why = s.validate(*plant);
   if (!why.empty())
     scenario.at("simulation").fail(why);
-  if (plant->state_dimension() != replay.frozen.controller.order) {
+  if (plant->state_dimension() != frozen.order) {
     scenario.at("plant").fail("its order does not match the controller's");
   }
   const tuning::CostWeights weights = read_cost(scenario.at("cost"));
-  runtime::GpRobustFnnController<double> controller(replay.frozen.controller);
+  runtime::GpRobustFnnController<double> controller(frozen);
   design::SimulationOptions options;
   options.record_trace = record_trace;
   replay.result = design::simulate(*plant, controller, s, options);

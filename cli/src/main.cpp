@@ -19,7 +19,8 @@ int run_tune(const std::string& config, const std::string& out, bool plots) {
 int run_simulate(const std::string& params, const std::string& trace_path) {
   const afc::cli::Replay replay = afc::cli::replay_frozen_file(params, !trace_path.empty());
   std::cout << "afc simulate: " << params << " (scheme " << replay.frozen.scheme << ", "
-            << replay.frozen.controller.rule_count() << " rules)\n"
+            << afc::io::parameters<afc::runtime::GpRobustFnnParams>(replay.frozen).rule_count()
+            << " rules)\n"
             << afc::cli::format_metrics(replay.result.metrics, replay.cost);
   if (!trace_path.empty()) {
     afc::io::write_file_atomically(trace_path, replay.result.trace.to_csv());
@@ -32,19 +33,27 @@ int run_simulate(const std::string& params, const std::string& trace_path) {
 // was checked, with the recomputed figures.
 int run_verify(const std::string& params) {
   const afc::io::FrozenFile f = afc::io::load_frozen_file(params);
-  const auto& c = f.controller;
-  const double residual = afc::io::lyapunov_relative_residual(c.kappa, c.lyapunov_p, c.lyapunov_q);
   std::printf("%s: ok\n", params.c_str());
   std::printf("  format: afc-params version %d, scheme %s\n", afc::io::kFrozenVersion,
               f.scheme.c_str());
   std::printf("  checksum: %s (matches the contents)\n",
               afc::io::to_json(f)["checksum"].get<std::string>().c_str());
+  if (f.scheme != "gp_robust_fnn") {
+    std::printf(
+        "  keys, dimensions, ranges and the %s certificate checked on load\n"
+        "    (docs/frozen-file.md)\n",
+        f.scheme.c_str());
+    return afc::cli::kExitOk;
+  }
+  const auto& c = afc::io::parameters<afc::runtime::GpRobustFnnParams>(f);
+  const auto& certificate = std::get<afc::io::Certificate>(f.certificate);
+  const double residual = afc::io::lyapunov_relative_residual(c.kappa, c.lyapunov_p, c.lyapunov_q);
   std::printf("  dimensions: order %d, %zu inputs, %zu rules, sample time %.17g s\n", c.order,
               c.partitions.size(), c.rule_count(), c.sample_time);
   std::printf(
       "  certificate (recomputed): P and Q symmetric positive definite, relative residual of\n"
       "    Lambda^T P + P Lambda + Q = 0: %.3e (stored %.3e), lambda_min(P) stored %.6g\n",
-      residual, f.certificate.relative_residual, f.certificate.p_min_eigenvalue);
+      residual, certificate.relative_residual, certificate.p_min_eigenvalue);
   std::printf("  initial consequents inside zeta * m_theta: yes (zeta = %g)\n", c.zeta);
   return afc::cli::kExitOk;
 }
@@ -56,6 +65,12 @@ int run_export(const std::string& params, const std::string& format, const std::
                               "unknown format '" + format + "' (known: cpp-header)");
   }
   const afc::io::FrozenFile frozen = afc::io::load_frozen_file(params);
+  if (frozen.scheme != "gp_robust_fnn") {
+    throw afc::io::InputError(params, "scheme",
+                              "the cpp-header export supports gp_robust_fnn files only (this "
+                              "file holds '" +
+                                  frozen.scheme + "')");
+  }
   std::string header;
   try {
     header = afc::io::export_cpp_header(frozen, name);

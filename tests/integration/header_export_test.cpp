@@ -61,7 +61,8 @@ TEST(HeaderExport, GeneratedHeaderIsBitIdenticalToTheFile) {
   const std::string output = (dir.path() / "embed.txt").string();
   ASSERT_EQ(std::system(("'" + binary + "' > '" + output + "'").c_str()), 0);
 
-  runtime::GpRobustFnnController<double> loaded(io::load_frozen_file(run.params_path).controller);
+  runtime::GpRobustFnnController<double> loaded(
+      io::parameters<runtime::GpRobustFnnParams>(io::load_frozen_file(run.params_path)));
   const std::string expected = run_loop(loaded);
   EXPECT_EQ(test::read_text(output), expected);
   EXPECT_GT(expected.size(), 3000u);

@@ -37,9 +37,10 @@ TEST(TuneReplay, ReplayOfTheFrozenFileReproducesTheTunedRunExactly) {
   EXPECT_EQ(replay.result.trace.to_csv(), test::read_text(dir.path() / "trace.csv"));
 
   // The certificate travelled with the controller and is sound.
-  EXPECT_LT(replay.frozen.certificate.relative_residual, 1e-14);
-  EXPECT_GT(replay.frozen.certificate.p_min_eigenvalue, 0.0);
-  EXPECT_LT(replay.frozen.certificate.lambda_max_real_part, 0.0);
+  const auto& certificate = std::get<io::Certificate>(replay.frozen.certificate);
+  EXPECT_LT(certificate.relative_residual, 1e-14);
+  EXPECT_GT(certificate.p_min_eigenvalue, 0.0);
+  EXPECT_LT(certificate.lambda_max_real_part, 0.0);
 }
 
 TEST(TuneReplay, EditingOneDigitMakesLoadingFailOnTheChecksum) {

@@ -23,7 +23,8 @@ TEST(ControllerFacade, RegistryBuildsTheSchemeAndStepsLikeIt) {
   EXPECT_EQ(facade.shape().states, 2);
   EXPECT_EQ(facade.shape().references, 3);
   EXPECT_EQ(facade.shape().inputs, 1);
-  runtime::GpRobustFnnController<double> direct(file.controller);
+  runtime::GpRobustFnnController<double> direct(
+      std::get<runtime::GpRobustFnnParams>(file.controller));
   for (int k = 0; k < 200; ++k) {
     const double x[] = {0.1 * std::sin(0.01 * k), 0.05};
     const double r[] = {0.0, 0.1, 0.0};

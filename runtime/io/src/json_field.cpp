@@ -4,6 +4,12 @@
 #include <sstream>
 
 namespace afc::io {
+namespace {
+
+// JSON has no NaN or infinity; nlohmann_json (and most writers) emit null for them.
+constexpr const char* kNullNote = " (JSON cannot hold NaN or infinity: writers emit null for them)";
+
+}  // namespace
 
 void JsonField::fail(const std::string& reason) const {
   throw InputError(file_, path_, reason);
@@ -35,8 +41,10 @@ JsonField JsonField::at(const std::string& key) const {
   if (!node_->is_object())
     fail("expected a mapping with the key '" + key + "', got " + type_name());
   auto it = node_->find(key);
-  if (it == node_->end() || it->is_null())
+  if (it == node_->end())
     throw InputError(file_, child_path(key), "missing");
+  if (it->is_null())
+    throw InputError(file_, child_path(key), std::string("missing: the value is null") + kNullNote);
   return JsonField(*it, file_, child_path(key));
 }
 
@@ -84,6 +92,8 @@ JsonField JsonField::element(std::size_t index) const {
 }
 
 double JsonField::number() const {
+  if (node_->is_null())
+    fail(std::string("expected a finite number, got null") + kNullNote);
   if (!node_->is_number())
     fail("expected a number, got " + type_name());
   const double v = node_->get<double>();
@@ -148,6 +158,14 @@ std::vector<double> JsonField::numbers() const {
   std::vector<double> out(n);
   for (std::size_t i = 0; i < n; ++i)
     out[i] = element(i).number();
+  return out;
+}
+
+std::vector<long> JsonField::integers() const {
+  const std::size_t n = size();
+  std::vector<long> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = element(i).integer();
   return out;
 }
 

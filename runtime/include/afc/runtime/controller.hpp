@@ -10,9 +10,10 @@ namespace afc::runtime {
 
 /// Array sizes of Controller::step().
 struct ControllerShape {
-  int states = 0;      ///< measured values x
-  int references = 0;  ///< reference values r (for companion-form schemes: r, r', ..., r^{(n)})
-  int inputs = 0;      ///< control inputs u
+  int states = 0;  ///< measured values x
+  /// reference values r (for companion-form schemes r, r', ..., r^{(n)} of each output in turn)
+  int references = 0;
+  int inputs = 0;  ///< control inputs u
 };
 
 /// Owns one scheme object. Construction (from a scheme object, or io::make_controller from a frozen
@@ -30,6 +31,17 @@ class Controller {
     c.name_ = std::move(name);
     c.shape_ = shape;
     c.impl_ = std::make_unique<SisoModel<Scheme>>(std::move(scheme));
+    return c;
+  }
+
+  /// Wraps a scheme that provides `void step(const double* x, const double* r, double* u)`
+  /// writing shape.inputs values, `reset()` and `faults()`. `shape` gives the array sizes.
+  template <typename Scheme>
+  static Controller from_mimo(std::string name, Scheme scheme, ControllerShape shape) {
+    Controller c;
+    c.name_ = std::move(name);
+    c.shape_ = shape;
+    c.impl_ = std::make_unique<MimoModel<Scheme>>(std::move(scheme));
     return c;
   }
 
@@ -58,6 +70,16 @@ class Controller {
     void reset() noexcept override { scheme.reset(); }
     void step(const double* x, const double* r, double* u) noexcept override {
       u[0] = scheme.step(x, r);
+    }
+    std::uint32_t faults() const noexcept override { return scheme.faults(); }
+    Scheme scheme;
+  };
+  template <typename Scheme>
+  struct MimoModel final : Concept {
+    explicit MimoModel(Scheme s) : scheme(std::move(s)) {}
+    void reset() noexcept override { scheme.reset(); }
+    void step(const double* x, const double* r, double* u) noexcept override {
+      scheme.step(x, r, u);
     }
     std::uint32_t faults() const noexcept override { return scheme.faults(); }
     Scheme scheme;

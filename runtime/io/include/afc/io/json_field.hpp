@@ -28,7 +28,8 @@ class JsonField {
   [[noreturn]] void fail(const std::string& reason) const;
 
   bool has(const std::string& key) const;
-  /// The member `key` of this object; fails with "missing" when absent.
+  /// The member `key` of this object; fails with "missing" when absent or null (NaN and infinity
+  /// are written as null, so the message says so).
   JsonField at(const std::string& key) const;
   /// The member `key`, or nothing when it is absent or null.
   std::optional<JsonField> find(const std::string& key) const;
@@ -47,6 +48,7 @@ class JsonField {
   /// A string that must be one of `choices`; returns its index.
   std::size_t choice(std::initializer_list<const char*> choices) const;
   std::vector<double> numbers() const;  ///< an array of finite numbers
+  std::vector<long> integers() const;   ///< an array of integers
   Eigen::VectorXd vector(std::ptrdiff_t expected_size = -1) const;
   /// An array of rows of equal length (expected sizes checked when >= 0).
   Eigen::MatrixXd matrix(std::ptrdiff_t rows = -1, std::ptrdiff_t cols = -1) const;
