@@ -7,6 +7,7 @@
 #include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
+#include "reproduce_command.hpp"
 #include "solve_command.hpp"
 
 namespace {
@@ -150,6 +151,23 @@ int main(int argc, char** argv) {
   exporter->add_option("--out", export_out, "output file (default: standard output)");
   exporter->add_option("--name", export_name, "name of the generated function (a C++ identifier)");
 
+  std::string reproduce_config, reproduce_out = "out";
+  bool reproduce_plots = false, reproduce_list = false;
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce",
+      "Run one of the papers' simulation examples and compare with the paper.\n"
+      "CONFIG (YAML, format afc-reproduce) names the reproduction and its options; each\n"
+      "examples/seed*/reproduce.yaml is one. Writes OUT/run<k>.csv (one per case), "
+      "OUT/findings.json\n"
+      "(afc's numbers next to the paper's), OUT/summary.txt and, with --plots, the figures.\n"
+      "Example: afc reproduce examples/seed004_two_link_robot/reproduce.yaml --out out/seed004 "
+      "--plots\n"
+      "         afc reproduce --list");
+  reproduce->add_option("config", reproduce_config, "reproduction configuration (YAML)");
+  reproduce->add_option("--out", reproduce_out, "output directory (created if missing)");
+  reproduce->add_flag("--plots", reproduce_plots, "also draw the paper's figures as PNG (gnuplot)");
+  reproduce->add_flag("--list", reproduce_list, "list the registered reproductions");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,6 +185,17 @@ int main(int argc, char** argv) {
       return run_verify(verify_params);
     if (*exporter)
       return run_export(export_params, export_format, export_out, export_name);
+    if (*reproduce) {
+      if (reproduce_list) {
+        std::cout << afc::cli::list_reproductions();
+        return afc::cli::kExitOk;
+      }
+      if (reproduce_config.empty()) {
+        std::cerr << "error: reproduce: give a CONFIG file (or --list)\n";
+        return afc::cli::kExitBadInput;
+      }
+      return afc::cli::run_reproduce(reproduce_config, reproduce_out, reproduce_plots, std::cout);
+    }
   } catch (const afc::io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return afc::cli::kExitBadInput;
