@@ -66,8 +66,7 @@ struct HInfinityTrackingParams {
 class HInfinityTrackingController {
  public:
   explicit HInfinityTrackingController(const HInfinityTrackingParams& p)
-      : p_(p), gain_(p.rho, p.eps, p.gamma, p.sample_time) {
-    validate(p);
+      : p_((validate(p), p)), gain_(p.rho, p.eps, p.gamma, p.sample_time) {
     if (p.fuzzy_neural.enabled) {
       basis_ = GridBasis<double>(p.fuzzy_neural.partitions, p.fuzzy_neural.membership_form);
       const Eigen::Index n = static_cast<Eigen::Index>(basis_.rule_count());
@@ -113,26 +112,30 @@ class HInfinityTrackingController {
   Eigen::Index parameter_block_count() const { return p_.fuzzy_neural.enabled ? 1 : 0; }
   double consequent_norm(Eigen::Index) const { return weights_.norm(); }
 
-  static void validate(const HInfinityTrackingParams& p) {
+  static bool validate(const HInfinityTrackingParams& p) {
     auto fail = [](const std::string& field, const std::string& why) {
       throw std::invalid_argument(field + ": " + why);
     };
     if (!(p.sample_time > 0.0))
       fail("sample_time", "must be > 0");
-    if (!(p.rho > 0.0))
-      fail("rho", "must be > 0");
+    if (!(p.rho > 0.0) || !std::isfinite(p.rho))
+      fail("rho", "must be finite and > 0");
+    if (!p.feedback.allFinite() || !p.bt_p.allFinite())
+      fail("feedback", "feedback and bt_p must be finite");
     if (p.eps.size() < 1 || p.gamma.rows() != p.eps.size() || p.gamma.cols() != p.eps.size())
       fail("gamma", "must be r x r for r = size of eps");
     for (Eigen::Index j = 0; j < p.eps.size(); ++j) {
-      if (!(p.eps[j] > 0.0))
-        fail("eps", "entries must be > 0");
+      if (!(p.eps[j] > 0.0) || !std::isfinite(p.eps[j]))
+        fail("eps", "entries must be finite and > 0");
     }
+    if (!p.gamma.allFinite() || !(p.gamma - p.gamma.transpose()).isZero(0.0))
+      fail("gamma", "must be finite and symmetric");
     // Reference model s^3 + a2 s^2 + a1 s + a0 Hurwitz (Routh: all > 0 and a2 a1 > a0).
     if (!(p.a2 > 0.0 && p.a1 > 0.0 && p.a0 > 0.0 && p.a2 * p.a1 > p.a0))
       fail("a2", "the reference model s^3 + a2 s^2 + a1 s + a0 must be Hurwitz");
     const FuzzyNeuralPart& f = p.fuzzy_neural;
     if (!f.enabled)
-      return;
+      return true;
     if (f.partitions.size() != 3)
       fail("fuzzy_neural.partitions", "needs three inputs: theta', theta, psi");
     std::size_t rules = 1;
@@ -146,6 +149,7 @@ class HInfinityTrackingController {
       fail("fuzzy_neural.filter_rate", "must be > 0");
     if (!(f.b_hat != 0.0) || !std::isfinite(f.b_hat) || !std::isfinite(f.initial_weight))
       fail("fuzzy_neural.b_hat", "b_hat must be finite and non-zero, initial_weight finite");
+    return true;
   }
   /// [psi_m, theta_m, theta_m'] of the reference model now.
   const Eigen::Vector3d& reference_model() const { return model_; }

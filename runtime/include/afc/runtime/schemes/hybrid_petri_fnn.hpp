@@ -235,6 +235,23 @@ class HybridPetriFnnController {
       fail("gamma", "learning rates must be >= 0");
     if (!(p.output_limit > 0.0))
       fail("output_limit", "must be > 0");
+    if (!p.kc.allFinite() || !p.ko.allFinite() || !std::isfinite(p.mu) || !std::isfinite(p.alpha))
+      fail("kc", "gains, mu and alpha must be finite");
+    struct Block {
+      const Eigen::MatrixXd* theta;
+      const ProjectionBand* band;
+      const char* name;
+    };
+    for (const Block& b :
+         {Block{&p.theta_f0, &p.band_f, "theta_f0"}, Block{&p.theta_g0, &p.band_g, "theta_g0"},
+          Block{&p.theta_d0, &p.band_d, "theta_d0"}}) {
+      if (!b.theta->allFinite())
+        fail(b.name, "must be finite");
+      for (Eigen::Index k = 0; k < b.theta->cols(); ++k) {
+        if (b.theta->col(k).norm() > b.band->zeta * b.band->radius)
+          fail(b.name, "every column must start inside its projection bound zeta m");
+      }
+    }
     return true;
   }
 

@@ -51,8 +51,9 @@ class MimoRegularisedFuzzyController {
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   explicit MimoRegularisedFuzzyController(const MimoRegularisedFuzzyParams& p)
-      : params_(p), basis_(p.partitions, p.membership_form), inverse_(p.outputs, p.eps0) {
-    validate(p);
+      : params_((validate(p), p)),
+        basis_(p.partitions, p.membership_form),
+        inverse_(p.outputs, p.eps0) {
     const Eigen::Index n = p.outputs, h = static_cast<Eigen::Index>(basis_.rule_count());
     xi_.resize(h);
     s_.resize(n);
@@ -128,7 +129,7 @@ class MimoRegularisedFuzzyController {
       previous_[j] = u[j];
   }
 
-  static void validate(const MimoRegularisedFuzzyParams& p) {
+  static bool validate(const MimoRegularisedFuzzyParams& p) {
     auto fail = [](const std::string& field, const std::string& why) {
       throw std::invalid_argument(field + ": " + why);
     };
@@ -154,8 +155,25 @@ class MimoRegularisedFuzzyController {
       fail("sample_time", "must be > 0");
     if (!(p.input_bound > 0.0))
       fail("input_bound", "must be > 0");
-    if (!(p.eta_f >= 0.0 && p.eta_g >= 0.0 && p.eta_0 >= 0.0 && p.delta0 >= 0.0))
-      fail("eta", "rates and delta0 must be >= 0");
+    if (!(p.eta_f >= 0.0 && p.eta_g >= 0.0 && p.eta_0 >= 0.0 && p.delta0 >= 0.0) ||
+        !std::isfinite(p.eta_f + p.eta_g + p.eta_0 + p.delta0))
+      fail("eta", "rates and delta0 must be finite and >= 0");
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!(p.lambda[i] > 0.0) || !std::isfinite(p.lambda[i]))
+        fail("lambda", "entries must be finite and > 0 (s_i = e_i' + lambda_i e_i must be stable)");
+      if (!(p.k0[i] > 0.0) || !std::isfinite(p.k0[i]))
+        fail("k0", "entries must be finite and > 0");
+    }
+    if (!(p.epsbar_f.minCoeff() >= 0.0 && p.epsbar_g.minCoeff() >= 0.0) ||
+        !p.epsbar_f.allFinite() || !p.epsbar_g.allFinite())
+      fail("epsbar", "bounds must be finite and >= 0");
+    if (!(p.guard > 0.0) || !std::isfinite(p.guard))
+      fail("guard", "must be finite and > 0 (it keeps u_r finite at s = 0)");
+    if (!std::isfinite(p.sample_time) || !std::isfinite(p.eps0))
+      fail("sample_time", "sample_time and eps0 must be finite");
+    if (!p.theta_f0.allFinite() || !p.theta_g0.allFinite())
+      fail("theta_f0", "initial weights must be finite");
+    return true;
   }
 
  private:

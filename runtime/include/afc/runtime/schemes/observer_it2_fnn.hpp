@@ -246,8 +246,24 @@ class ObserverIt2FnnController {
       fail("weight_f_limit", "must be > 0");
     if (!(p.weight_g_min > 0.0 && p.weight_g_max >= p.weight_g_min))
       fail("weight_g_min", "needs 0 < weight_g_min <= weight_g_max (keeps g_hat > 0)");
-    if (!(p.bound_cap >= 0.0) || !(p.smoothing >= 0.0) || !(p.output_limit > 0.0))
-      fail("bound_cap", "bound_cap and smoothing must be >= 0, output_limit > 0");
+    if (!(p.bound_cap >= 0.0) || !std::isfinite(p.bound_cap))
+      fail("bound_cap", "must be finite and >= 0");
+    if (!(p.smoothing >= 0.0) || !std::isfinite(p.smoothing))
+      fail("smoothing", "must be finite and >= 0");
+    if (!(p.output_limit > 0.0))
+      fail("output_limit", "must be > 0");
+    if (!p.kc.allFinite() || !p.ko.allFinite() || !p.pc.allFinite() || !p.po.allFinite())
+      fail("kc", "gains and Lyapunov matrices must be finite");
+    for (std::size_t i = 0; i < p.channels.size(); ++i) {
+      const auto& c = p.channels[i];
+      if (c.g_sets.empty())
+        continue;
+      const Eigen::Index m = c.theta_g0.size() - 2;
+      if (c.theta_g0.head(m).minCoeff() < p.weight_g_min ||
+          c.theta_g0.head(m).maxCoeff() > p.weight_g_max)
+        fail("channels[" + std::to_string(i) + "].theta_g0",
+             "g weights must start inside [weight_g_min, weight_g_max] (so g_hat > 0)");
+    }
   }
 
  private:
@@ -277,9 +293,15 @@ class ObserverIt2FnnController {
         fail(at + "_inputs", "index out of [0, p (n + 1))");
     }
     if (theta0.size() != static_cast<Eigen::Index>(2 * rules + 2))
-      fail("theta_" + at.substr(at.size() - 1) + "0", "needs 2 M + 2 entries");
+      fail(at.substr(0, at.size() - 1) + "theta_" + at.substr(at.size() - 1) + "0",
+           "needs 2 M + 2 entries");
     if (!theta0.allFinite())
-      fail("theta_" + at.substr(at.size() - 1) + "0", "must be finite");
+      fail(at.substr(0, at.size() - 1) + "theta_" + at.substr(at.size() - 1) + "0",
+           "must be finite");
+    const Eigen::Index m = theta0.size() - 2;
+    if (!(theta0[m] >= 0.0 && theta0[m] <= 1.0 && theta0[m + 1] >= 0.0 && theta0[m + 1] <= 1.0))
+      fail(at.substr(0, at.size() - 1) + "theta_" + at.substr(at.size() - 1) + "0",
+           "q_r and q_l (the last two entries) must lie in [0, 1]");
   }
 
   static double double_of(const Scalar& v) {
