@@ -66,12 +66,6 @@ int run_export(const std::string& params, const std::string& format, const std::
                               "unknown format '" + format + "' (known: cpp-header)");
   }
   const afc::io::FrozenFile frozen = afc::io::load_frozen_file(params);
-  if (frozen.scheme != "gp_robust_fnn") {
-    throw afc::io::InputError(params, "scheme",
-                              "the cpp-header export supports gp_robust_fnn files only (this "
-                              "file holds '" +
-                                  frozen.scheme + "')");
-  }
   std::string header;
   try {
     header = afc::io::export_cpp_header(frozen, name);
@@ -143,8 +137,8 @@ int main(int argc, char** argv) {
       "export",
       "Export a frozen controller for a target without a JSON parser.\n"
       "  cpp-header: a header defining a function that returns the controller's parameters\n"
-      "              (bit-identical to loading the file), for "
-      "afc::runtime::GpRobustFnnController.\n"
+      "              (bit-identical to loading the file), for any scheme; construct the\n"
+      "              scheme's controller from it, e.g. afc::runtime::GpRobustFnnController<double>.\n"
       "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp");
   exporter->add_option("params", export_params, "frozen parameter file (*.afc.json)")->required();
   exporter->add_option("--format", export_format, "cpp-header");

@@ -150,10 +150,8 @@ int run_reproduce(const std::string& config_path, const std::string& out_dir, bo
   if (plots)
     draw_figures(result, out_dir, reproduction->name, log);
   log << summary;
-  bool diverged = false;
-  for (const auto& r : result.runs)
-    diverged = diverged || r.metrics.diverged;
-  return diverged ? kExitFailure : kExitOk;
+  // A diverged case is a finding of the reproduction (listed above), not a failure of the command.
+  return kExitOk;
 }
 
 }  // namespace afc::cli

@@ -10,7 +10,8 @@ namespace afc::cli {
 /// CONFIG is YAML: `format: afc-reproduce`, `version: 1`, `reproduction: NAME` and an optional
 /// `options` object for that reproduction. Everything is computed before anything is written;
 /// then DIR receives run<k>.csv (one per case), findings.json, summary.txt and, with `plots`,
-/// the PNG figures. Throws io::InputError for bad input (nothing written). Returns the exit code.
+/// the PNG figures. Throws io::InputError for bad input (nothing written). Returns 0 once every
+/// case has run: a case that diverged is one of the findings (summary.txt marks it).
 int run_reproduce(const std::string& config_path, const std::string& out_dir, bool plots,
                   std::ostream& log);
 

@@ -17,6 +17,8 @@ Reproduction seed001_flexible_joint();
 Reproduction seed001_two_link_robot();
 Reproduction seed001_type1_vs_type2();
 Reproduction seed002_pendulum_alpha_sweep();
+Reproduction seed002_coupled_pendulums();
+Reproduction seed002_two_link_robot();
 Reproduction seed003_gyroscope();
 Reproduction seed004_two_link_robot();
 

@@ -6,10 +6,11 @@ namespace afc::examples {
 
 const std::vector<Reproduction>& reproductions() {
   static const std::vector<Reproduction> all = {
-      detail::seed000_parameter_drift(), detail::seed000_pendulum_robustness(),
-      detail::seed001_flexible_joint(),  detail::seed001_two_link_robot(),
-      detail::seed001_type1_vs_type2(),  detail::seed002_pendulum_alpha_sweep(),
-      detail::seed003_gyroscope(),       detail::seed004_two_link_robot()};
+      detail::seed000_parameter_drift(),   detail::seed000_pendulum_robustness(),
+      detail::seed001_flexible_joint(),    detail::seed001_two_link_robot(),
+      detail::seed001_type1_vs_type2(),    detail::seed002_pendulum_alpha_sweep(),
+      detail::seed002_coupled_pendulums(), detail::seed002_two_link_robot(),
+      detail::seed003_gyroscope(),         detail::seed004_two_link_robot()};
   return all;
 }
 

@@ -100,6 +100,16 @@ TEST(Reproduction, Seed002AlphaSweepTracks) {
   }
 }
 
+// Seed 002 case 2: the coupled pendulums stay bounded and track to within 0.2 rad after 5 s.
+TEST(Reproduction, Seed002CoupledPendulumsStayBounded) {
+  const Outcome o = reproduce("seed002_coupled_pendulums");
+  for (const examples::Run& r : o.result.runs) {
+    EXPECT_FALSE(r.metrics.diverged) << r.label;
+    EXPECT_LT(r.metrics.max_error_after_transient, 0.2) << r.label;
+    EXPECT_LT(r.metrics.max_abs_u, 150.0) << r.label;  // Fig. 14's axis
+  }
+}
+
 // Seed 003: a smaller rho gives a smaller steady-state psi error, with and without the FN part.
 TEST(Reproduction, Seed003SmallerRhoGivesSmallerError) {
   const Outcome o = reproduce("seed003_gyroscope");

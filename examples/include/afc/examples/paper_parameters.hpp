@@ -187,6 +187,55 @@ inline runtime::HybridPetriFnnParams seed002_case1_params(double alpha) {
   return p;
 }
 
+/// Seed 002 with two outputs (case 2 and Example 2): 3 Gaussians per estimated state (angles
+/// {-0.5, 0, 0.5} / 0.5, rates {-1, 0, 1} / 1; 81 rules, specs section 10), K_c = [144, 24],
+/// K_o = [60, 900], theta_g(0) = the given 2 x 2 gain in every rule, theta_f(0) = theta_D(0) = 0.
+/// The bounds follow the spec's sizing rule m >= sqrt(h) max |target| (sqrt(81) = 9).
+inline runtime::HybridPetriFnnParams seed002_two_output_params(double alpha, double rho,
+                                                               const Eigen::Matrix2d& g0,
+                                                               const Eigen::Vector4d& x_hat0,
+                                                               const Eigen::Vector3d& radii) {
+  runtime::HybridPetriFnnParams p;
+  p.outputs = 2;
+  p.order = 2;
+  p.sample_time = 1e-3;
+  const runtime::InputPartition angle{{-0.5, 0.0, 0.5}, {0.5, 0.5, 0.5}};
+  const runtime::InputPartition rate{{-1.0, 0.0, 1.0}, {1.0, 1.0, 1.0}};
+  p.partitions = {angle, rate, angle, rate};
+  p.kc = Eigen::Vector2d(144, 24);
+  p.ko = Eigen::Vector2d(60, 900);
+  p.initial_estimate = x_hat0;
+  p.alpha = alpha;
+  p.rho = Eigen::Vector2d::Constant(rho);
+  p.varpi = Eigen::Vector2d::Constant(0.05);
+  p.theta_f0 = Eigen::MatrixXd::Zero(81, 2);
+  p.theta_g0 = Eigen::MatrixXd::Zero(81, 4);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      p.theta_g0.col(i * 2 + j).setConstant(g0(i, j));
+  p.theta_d0 = Eigen::MatrixXd::Zero(81, 2);
+  p.band_f = {radii[0], 1.5};
+  p.band_g = {radii[1], 1.5};
+  p.band_d = {radii[2], 1.5};
+  return p;
+}
+
+/// Seed 002 case 2 (coupled pendulums, G = 6 I): f up to ~25, u* up to ~20: m = (250, 60, 200);
+/// alpha is not stated for case 2 (0.3 as in case 1), rho = 15.
+inline runtime::HybridPetriFnnParams seed002_case2_params(double alpha) {
+  return seed002_two_output_params(alpha, 15.0, 6.0 * Eigen::Matrix2d::Identity(),
+                                   Eigen::Vector4d(0.1, 0.0, -0.1, 0.0),
+                                   Eigen::Vector3d(250, 60, 200));
+}
+
+/// Seed 002 Example 2 (rigid arm): nothing is given; theta_g(0) = M^{-1}(0) = [8 -28; -28 110.5]
+/// (|g22| ~ 110: m_g = 1000); the spec's run needed a small rho and alpha near 1 to stay bounded.
+inline runtime::HybridPetriFnnParams seed002_robot_params(double alpha, double rho,
+                                                          const Eigen::Vector4d& x_hat0) {
+  return seed002_two_output_params(alpha, rho, (Eigen::Matrix2d() << 8, -28, -28, 110.5).finished(),
+                                   x_hat0, Eigen::Vector3d(500, 1000, 200));
+}
+
 /// Seed 004 (two-link arm): 3 sets per state (81 rules), theta_gii(0) = 1 (specs B.10 item 4).
 inline runtime::MimoRegularisedFuzzyParams seed004_params(double input_bound) {
   runtime::MimoRegularisedFuzzyParams p;
