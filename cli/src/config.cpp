@@ -16,16 +16,16 @@ namespace {
 using io::JsonField;
 
 design::Signal read_signal(const JsonField& f) {
-  f.require_only(
-      {"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold", "terms", "rate"});
+  f.require_only({"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold",
+                  "terms", "rate"});
   design::Signal s;
   static const design::Signal::Shape kShapes[] = {
-      design::Signal::Shape::kConstant, design::Signal::Shape::kSine,
-      design::Signal::Shape::kSquare,   design::Signal::Shape::kUniform,
-      design::Signal::Shape::kGaussian, design::Signal::Shape::kSum,
+      design::Signal::Shape::kConstant,   design::Signal::Shape::kSine,
+      design::Signal::Shape::kSquare,     design::Signal::Shape::kUniform,
+      design::Signal::Shape::kGaussian,   design::Signal::Shape::kSum,
       design::Signal::Shape::kExponential};
-  s.shape =
-      kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian", "sum", "exponential"})];
+  s.shape = kShapes[f.at("shape").choice(
+      {"constant", "sine", "square", "uniform", "gaussian", "sum", "exponential"})];
   if (auto v = f.find("rate")) {
     if (s.shape != design::Signal::Shape::kExponential)
       v->fail("only a signal of shape exponential has a rate");
@@ -60,8 +60,8 @@ design::Signal read_signal(const JsonField& f) {
 }
 
 nlohmann::json signal_to_json(const design::Signal& s) {
-  static const char* kNames[] = {"constant", "sine",  "square",     "uniform",
-                                 "gaussian", "sum",   "exponential"};
+  static const char* kNames[] = {"constant", "sine", "square",     "uniform",
+                                 "gaussian", "sum",  "exponential"};
   nlohmann::json j = {{"shape", kNames[static_cast<int>(s.shape)]},
                       {"amplitude", s.amplitude},
                       {"angular_frequency", s.angular_frequency},
@@ -258,7 +258,8 @@ nlohmann::json plant_to_json(const JsonField& plant) {
 
 design::Scenario read_scenario(const JsonField& f) {
   f.require_only({"duration", "plant_step", "initial_state", "reference", "references",
-                  "disturbance", "disturbances", "transient", "divergence_bound"});
+                  "disturbance", "disturbances", "measurement_noise", "transient",
+                  "divergence_bound"});
   design::Scenario s;
   s.duration = f.at("duration").positive();
   s.plant_step = f.at("plant_step").positive();
@@ -269,10 +270,18 @@ design::Scenario read_scenario(const JsonField& f) {
   for (std::size_t i = 0; i < s.references.size(); ++i) {
     if (!s.references[i].differentiable()) {
       (f.has("reference") ? f.at("reference") : f.at("references").element(i))
-          .fail("a reference must be differentiable (constant or sine)");
+          .fail(
+              "a reference must be differentiable (constant, sine, exponential or a sum of "
+              "these)");
     }
   }
   s.disturbances = read_signals(f, "disturbance", "disturbances");
+  if (auto noise = f.find("measurement_noise")) {
+    for (std::size_t i = 0; i < noise->size(); ++i)
+      s.measurement_noise.push_back(read_signal(noise->element(i)));
+    if (s.measurement_noise.size() != static_cast<std::size_t>(s.initial_state.size()))
+      noise->fail("needs one signal per state (" + std::to_string(s.initial_state.size()) + ")");
+  }
   if (auto t = f.find("transient"))
     s.transient = t->number_at_least(0.0);
   if (auto b = f.find("divergence_bound"))
@@ -286,13 +295,21 @@ nlohmann::json scenario_to_json(const design::Scenario& s) {
     references.push_back(signal_to_json(r));
   for (const auto& d : s.disturbances)
     disturbances.push_back(signal_to_json(d));
-  return {{"duration", s.duration},
-          {"plant_step", s.plant_step},
-          {"initial_state", io::to_json_array(s.initial_state)},
-          {"references", references},
-          {"disturbances", disturbances},
-          {"transient", s.transient},
-          {"divergence_bound", s.divergence_bound}};
+  nlohmann::json out = {{"duration", s.duration},
+                        {"plant_step", s.plant_step},
+                        {"initial_state", io::to_json_array(s.initial_state)},
+                        {"references", references},
+                        {"disturbances", disturbances},
+                        {"transient", s.transient},
+                        {"divergence_bound", s.divergence_bound}};
+  // Written only when present, so that files frozen before measurement noise existed replay
+  // with an identical scenario object.
+  if (!s.measurement_noise.empty()) {
+    out["measurement_noise"] = nlohmann::json::array();
+    for (const auto& n : s.measurement_noise)
+      out["measurement_noise"].push_back(signal_to_json(n));
+  }
+  return out;
 }
 
 tuning::CostWeights read_cost(const JsonField& f) {

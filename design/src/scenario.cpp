@@ -37,12 +37,18 @@ std::string Scenario::validate(const Plant& plant) const {
   }
   for (const Signal& r : references) {
     if (!r.differentiable())
-      return "references: a reference must be differentiable (constant or sine)";
+      return "references: a reference must be differentiable (constant, sine, exponential or a sum "
+             "of these)";
   }
   if (!disturbances.empty() &&
       disturbances.size() != static_cast<std::size_t>(plant.disturbance_dimension())) {
     return "disturbances: expected " + std::to_string(plant.disturbance_dimension()) +
            " (one per channel), got " + std::to_string(disturbances.size());
+  }
+  if (!measurement_noise.empty() &&
+      measurement_noise.size() != static_cast<std::size_t>(state_dimension)) {
+    return "measurement_noise: expected " + std::to_string(state_dimension) +
+           " (one per state), got " + std::to_string(measurement_noise.size());
   }
   for (double delay : plant.delays()) {
     if (!(delay >= plant_step))

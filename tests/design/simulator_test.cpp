@@ -89,6 +89,47 @@ TEST(Simulator, ZeroOrderHoldIsExactOnADoubleIntegrator) {
   EXPECT_FALSE(r.metrics.diverged);
 }
 
+// Measurement noise reaches the controller only: it sees x + n, while the plant, the errors and the
+// metrics use the true state.
+TEST(Simulator, MeasurementNoiseIsAddedToWhatTheControllerReads) {
+  struct Recorder {
+    std::vector<double> seen;
+    void step(const double* x, const double*, double* u) noexcept {
+      seen.push_back(x[0]);
+      u[0] = 0.0;
+    }
+    std::uint32_t faults() const { return 0; }
+  };
+  DoubleIntegrator plant;
+  Scenario s = basic(1.0, 0.01, 0.1);
+  s.initial_state = Eigen::Vector2d(0.3, 0.0);  // u = 0: x stays at 0.3
+  Signal noise;
+  noise.shape = Signal::Shape::kUniform;
+  noise.amplitude = 0.05;
+  noise.seed = 7;
+  noise.hold = 0.1;
+  s.measurement_noise = {noise, Signal{}};
+  ASSERT_EQ(s.validate(plant), "");
+  Recorder controller;
+  controller.seen.reserve(16);
+  SimulationOptions o;
+  o.record_trace = true;
+  o.trace_every = 1;
+  const SimulationResult r = simulate(plant, controller, s, o);
+  ASSERT_EQ(controller.seen.size(), 10u);
+  double spread = 0.0;
+  for (std::size_t k = 0; k < controller.seen.size(); ++k) {
+    const double t = 0.1 * static_cast<double>(k);
+    EXPECT_DOUBLE_EQ(controller.seen[k], 0.3 + noise.value(t));
+    EXPECT_DOUBLE_EQ(r.trace.rows[k][1], 0.3);  // the trace holds the true state
+    spread = std::max(spread, std::abs(controller.seen[k] - 0.3));
+  }
+  EXPECT_GT(spread, 0.0);
+  EXPECT_LE(spread, 0.05);
+  s.measurement_noise = {noise};
+  EXPECT_NE(s.validate(plant).find("measurement_noise"), std::string::npos);
+}
+
 TEST(Simulator, DivergenceStopsTheRun) {
   DoubleIntegrator plant;
   struct Push : ScheduledInput {

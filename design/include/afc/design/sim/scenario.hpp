@@ -20,6 +20,9 @@ struct Scenario {
   std::vector<Signal> references;
   /// One disturbance per channel of the plant (empty: none), added as the plant defines.
   std::vector<Signal> disturbances;
+  /// Measurement noise: empty, or one signal per state, added to the state the controller reads
+  /// at each sample (the plant, the errors and the metrics use the true state).
+  std::vector<Signal> measurement_noise;
   double transient = 5.0;         ///< max |e| is measured from this time on [s]
   double divergence_bound = 1e3;  ///< a run stops as diverged when any |x_i| exceeds it
 

@@ -52,7 +52,8 @@ double parameter_norm(const C& c, Eigen::Index k) {
 
 /// Runs `controller` (the runtime object itself, as embedded) against `plant`.
 ///
-/// At each sample t_k = k T_s the controller sees the exact state x(t_k) and, for each output i
+/// At each sample t_k = k T_s the controller sees the state x(t_k) (plus the scenario's measurement
+/// noise, if any) and, for each output i
 /// of a companion-form plant, the reference derivatives [r_i, ..., r_i^(r_i)](t_k) (a plant not in
 /// companion form has one output, x_1, and receives [r, r', r'']). Its inputs are held while the
 /// plant takes T_s / h RK4 steps of size h; disturbances are evaluated at the stage times, delayed
@@ -116,6 +117,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
   }
 
   Eigen::VectorXd x = scenario.initial_state;
+  Eigen::VectorXd measured = x;  // what the controller reads: x plus measurement noise
   Eigen::VectorXd reference(reference_size), u = Eigen::VectorXd::Zero(m),
                                              u_previous = Eigen::VectorXd::Zero(m);
   Eigen::VectorXd disturbance = Eigen::VectorXd::Zero(nd);
@@ -148,7 +150,14 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
       for (int d = 0; d <= reference_order[i]; ++d)
         reference[at++] = scenario.references[i].derivative(t_sample, d);
     }
-    controller.step(x.data(), reference.data(), u.data());
+    const double* seen = x.data();
+    if (!scenario.measurement_noise.empty()) {
+      for (int i = 0; i < n; ++i)
+        measured[i] =
+            x[i] + scenario.measurement_noise[static_cast<std::size_t>(i)].value(t_sample);
+      seen = measured.data();
+    }
+    controller.step(seen, reference.data(), u.data());
     const std::uint32_t faults = controller.faults();
     if (faults & (runtime::kFaultNonFiniteInput | runtime::kFaultNonFiniteOutput))
       ++metrics.fault_samples;
