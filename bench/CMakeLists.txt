@@ -30,3 +30,8 @@ afc_set_warnings(compare_fuzzylite)
 add_executable(scheme_step_bench scheme_step_bench.cpp)
 target_link_libraries(scheme_step_bench PRIVATE afc_examples benchmark::benchmark_main)
 afc_set_warnings(scheme_step_bench)
+
+# Closed-loop throughput of every reproduction.
+add_executable(closed_loop_bench closed_loop_bench.cpp)
+target_link_libraries(closed_loop_bench PRIVATE afc_examples benchmark::benchmark_main)
+afc_set_warnings(closed_loop_bench)

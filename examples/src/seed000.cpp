@@ -56,6 +56,7 @@ ReproductionResult drift(const io::JsonField& options) {
          "grows without bound under the gradient law"});
     out.findings.push_back({"max ||a_hat|| over the run, " + run.label, largest,
                             law == runtime::AdaptationLaw::kGradient ? "-" : "<= zeta m_a", ""});
+    run.metrics.simulated_time = duration;
     out.runs.push_back(std::move(run));
   }
   std::vector<Curve> norms = per_run(out.runs, "a_hat_norm");
