@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
       "Export a frozen controller for a target without a JSON parser.\n"
       "  cpp-header: a header defining a function that returns the controller's parameters\n"
       "              (bit-identical to loading the file), for any scheme; construct the\n"
-      "              scheme's controller from it, e.g. afc::runtime::GpRobustFnnController<double>.\n"
+      "              scheme's controller from it, e.g. "
+      "afc::runtime::GpRobustFnnController<double>.\n"
       "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp");
   exporter->add_option("params", export_params, "frozen parameter file (*.afc.json)")->required();
   exporter->add_option("--format", export_format, "cpp-header");

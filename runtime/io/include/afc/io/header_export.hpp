@@ -7,10 +7,14 @@
 
 namespace afc::io {
 
-/// A self-contained header that defines `inline afc::runtime::GpRobustFnnParams NAME()` returning
-/// exactly the parameters of `file` (every double printed with 17 significant digits, which
-/// round-trips), plus the checksum of the source file as a string constant. It depends only on
-/// the header-only runtime. `name` must be a C++ identifier.
+/// A self-contained header that defines `inline afc::runtime::<Scheme>Params NAME()` (e.g.
+/// GpRobustFnnParams, HInfinityTrackingParams: whichever scheme `file` holds) returning exactly
+/// the parameters of `file`, built with plain C++ initialisers and every double printed with 17
+/// significant digits (which round-trips), plus the checksum of the source file as the string
+/// constant `NAME_checksum`. It includes only <limits> and the scheme's runtime header, so it
+/// compiles with nothing but Eigen and runtime/include. `name` must be a C++ identifier (else
+/// std::invalid_argument); throws InputError when the file's scheme, parameters and certificate
+/// disagree (as to_json).
 std::string export_cpp_header(const FrozenFile& file, const std::string& name);
 
 }  // namespace afc::io
