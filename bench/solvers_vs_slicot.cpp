@@ -2,6 +2,7 @@
 // the same run, on a generated suite. Prints, per problem, both relative residuals (computed by the
 // same formula) and the time ratio afc/SLICOT, then a summary line. docs/performance.md keeps the
 // table.
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,18 @@ void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* s
              const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
              const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
              std::size_t, std::size_t);
+// The benchmark generators of the collections (Abels & Benner, CAREX / DAREX), as SLICOT ships
+// them.
+void bb01ad_(const char* def, int* nr, double* dpar, int* ipar, int* bpar, char* chpar, int* vec,
+             int* n, int* m, int* p, double* a, const int* lda, double* b, const int* ldb,
+             double* c, const int* ldc, double* g, const int* ldg, double* q, const int* ldq,
+             double* x, const int* ldx, double* dwork, const int* ldwork, int* info, std::size_t,
+             std::size_t);
+void bb02ad_(const char* def, int* nr, double* dpar, int* ipar, int* bpar, char* chpar, int* vec,
+             int* n, int* m, int* p, double* a, const int* lda, double* b, const int* ldb,
+             double* c, const int* ldc, double* q, const int* ldq, double* r, const int* ldr,
+             double* s, const int* lds, double* x, const int* ldx, double* dwork, const int* ldwork,
+             int* info, std::size_t, std::size_t);
 }
 
 namespace {
@@ -160,6 +173,159 @@ void dare_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, co
          sl_ok ? afc::design::dare_residual(a, b, q, r, theirs) : 0.0, t_afc, t_sl);
 }
 
+// Storage large enough for every example of both collections at its default size.
+constexpr int kMaxOrder = 1000;
+
+struct Generated {
+  bool ok = false;
+  std::string note;
+  MatrixXd a, b, g, q, r, s, x;
+  bool exact = false;
+};
+
+std::string trimmed(const char* text, std::size_t length) {
+  std::string s(text, length);
+  const auto end = s.find_last_not_of(' ');
+  return end == std::string::npos ? "" : s.substr(0, end + 1);
+}
+
+// CAREX example group.index with its default parameters: G and Q in full storage.
+Generated carex(int group, int index) {
+  Generated e;
+  int nr[2] = {group, index}, ipar[3] = {0, 0, 0}, bpar[6] = {1, 1, 1, 1, 1, 1}, vec[9] = {};
+  double dpar[7] = {};
+  char chpar[255];
+  std::fill(chpar, chpar + 255, ' ');
+  int n = 0, m = 0, p = 0, info = 0;
+  const int ld = kMaxOrder, ldwork = kMaxOrder * kMaxOrder * 4;
+  std::vector<double> a(ld * ld), b(ld * ld), c(ld * ld), g(ld * ld), q(ld * ld), x(ld * ld),
+      work(static_cast<std::size_t>(ldwork));
+  bb01ad_("D", nr, dpar, ipar, bpar, chpar, vec, &n, &m, &p, a.data(), &ld, b.data(), &ld, c.data(),
+          &ld, g.data(), &ld, q.data(), &ld, x.data(), &ld, work.data(), &ldwork, &info, 1, 255);
+  e.note = trimmed(chpar, 60);
+  if (info != 0 || n <= 0)
+    return e;
+  auto take = [&](const std::vector<double>& v, int height, int width) {
+    return MatrixXd(Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>>(v.data(), height, width,
+                                                                        Eigen::OuterStride<>(ld)));
+  };
+  e.a = take(a, n, n);
+  e.g = take(g, n, n);
+  e.q = take(q, n, n);
+  e.exact = vec[8] != 0;
+  if (e.exact)
+    e.x = take(x, n, n);
+  e.ok = true;
+  return e;
+}
+
+// DAREX example group.index: A, B, R, Q and S (full storage). Cross terms S are folded into
+// A - B R^-1 S^T and Q - S R^-1 S^T when R is invertible.
+Generated darex(int group, int index) {
+  Generated e;
+  int nr[2] = {group, index}, ipar[3] = {0, 0, 0}, bpar[7] = {1, 1, 1, 0, 1, 1, 1}, vec[10] = {};
+  double dpar[4] = {};
+  char chpar[255];
+  std::fill(chpar, chpar + 255, ' ');
+  int n = 0, m = 0, p = 0, info = 0;
+  const int ld = kMaxOrder, ldwork = kMaxOrder * kMaxOrder;
+  std::vector<double> a(ld * ld), b(ld * ld), c(ld * ld), q(ld * ld), r(ld * ld), s(ld * ld),
+      x(ld * ld), work(static_cast<std::size_t>(ldwork));
+  bb02ad_("D", nr, dpar, ipar, bpar, chpar, vec, &n, &m, &p, a.data(), &ld, b.data(), &ld, c.data(),
+          &ld, q.data(), &ld, r.data(), &ld, s.data(), &ld, x.data(), &ld, work.data(), &ldwork,
+          &info, 1, 255);
+  e.note = trimmed(chpar, 60);
+  if (info != 0 || n <= 0)
+    return e;
+  auto take = [&](const std::vector<double>& v, int height, int width) {
+    return MatrixXd(Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>>(v.data(), height, width,
+                                                                        Eigen::OuterStride<>(ld)));
+  };
+  e.a = take(a, n, n);
+  e.b = take(b, n, m);
+  e.q = take(q, n, n);
+  e.r = take(r, m, m);
+  e.s = take(s, n, m);
+  e.exact = vec[9] != 0;
+  if (e.exact)
+    e.x = take(x, n, n);
+  e.ok = true;
+  return e;
+}
+
+void carex_case(int group, int index) {
+  const Generated e = carex(group, index);
+  char name[64];
+  std::snprintf(name, sizeof name, "CAREX %d.%d (n=%d)", group, index,
+                e.ok ? static_cast<int>(e.a.rows()) : 0);
+  if (!e.ok) {
+    std::printf("%-34s (not generated: needs a data file)\n", name);
+    return;
+  }
+  afc::design::RiccatiResult ours;
+  const double t_afc =
+      seconds_per_call([&] { ours = afc::design::solve_care_with_g(e.a, e.g, e.q); });
+  MatrixXd theirs;
+  bool sl_ok = false;
+  const double t_sl =
+      seconds_per_call([&] { sl_ok = slicot_riccati(false, e.a, e.g, e.q, theirs); });
+  record(name, ours.ok(), ours.ok() ? afc::design::care_residual(e.a, e.g, e.q, ours.x) : 0.0,
+         sl_ok, sl_ok ? afc::design::care_residual(e.a, e.g, e.q, theirs) : 0.0, t_afc, t_sl);
+  if (!ours.ok())
+    std::printf("    afc: %s\n", ours.reason.c_str());
+  if (sl_ok) {
+    const double abscissa =
+        Eigen::EigenSolver<MatrixXd>(e.a - e.g * theirs, false).eigenvalues().real().maxCoeff();
+    if (!(abscissa < 0.0))
+      std::printf("    SLICOT's X does not stabilise A - G X (max Re lambda = %.3g)\n", abscissa);
+  }
+  if (e.exact) {
+    const double scale = std::max(e.x.norm(), 1e-300);
+    std::printf("    exact X known: afc error %.2e, SLICOT error %.2e (relative, Frobenius)\n",
+                ours.ok() ? (ours.x - e.x).norm() / scale : NAN,
+                sl_ok ? (theirs - e.x).norm() / scale : NAN);
+  }
+}
+
+void darex_case(int group, int index) {
+  Generated e = darex(group, index);
+  char name[64];
+  std::snprintf(name, sizeof name, "DAREX %d.%d (n=%d)", group, index,
+                e.ok ? static_cast<int>(e.a.rows()) : 0);
+  if (!e.ok) {
+    std::printf("%-34s (not generated: needs a data file)\n", name);
+    return;
+  }
+  const Eigen::LDLT<MatrixXd> r_factor(e.r);
+  const bool r_invertible = r_factor.info() == Eigen::Success && r_factor.isPositive() &&
+                            r_factor.vectorD().minCoeff() > 1e-14 * std::max(1.0, e.r.norm());
+  if (!r_invertible) {
+    std::printf("%-34s (R singular: outside afc's DARE form, which needs R > 0)\n", name);
+    return;
+  }
+  if (e.s.norm() > 0.0) {
+    e.a -= e.b * r_factor.solve(e.s.transpose());
+    e.q -= e.s * r_factor.solve(e.s.transpose());
+  }
+  const MatrixXd g = e.b * r_factor.solve(e.b.transpose());
+  afc::design::RiccatiResult ours;
+  const double t_afc =
+      seconds_per_call([&] { ours = afc::design::solve_dare(e.a, e.b, e.q, e.r); });
+  MatrixXd theirs;
+  bool sl_ok = false;
+  const double t_sl = seconds_per_call([&] { sl_ok = slicot_riccati(true, e.a, g, e.q, theirs); });
+  record(name, ours.ok(), ours.ok() ? afc::design::dare_residual(e.a, e.b, e.q, e.r, ours.x) : 0.0,
+         sl_ok, sl_ok ? afc::design::dare_residual(e.a, e.b, e.q, e.r, theirs) : 0.0, t_afc, t_sl);
+  if (!ours.ok())
+    std::printf("    afc: %s\n", ours.reason.c_str());
+  if (e.exact) {
+    const double scale = std::max(e.x.norm(), 1e-300);
+    std::printf("    exact X known: afc error %.2e, SLICOT error %.2e (relative, Frobenius)\n",
+                ours.ok() ? (ours.x - e.x).norm() / scale : NAN,
+                sl_ok ? (theirs - e.x).norm() / scale : NAN);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -209,8 +375,17 @@ int main() {
     dare_case("dare random n=" + std::to_string(n), random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
               random_matrix(n, 2, rng), MatrixXd::Identity(n, n));
   }
+  // The benchmark collections at their default parameters: CAREX groups of 6, 9, 2 and 4
+  // examples, DAREX groups of 13, 5, 0 and 1.
+  const int carex_sizes[4] = {6, 9, 2, 4}, darex_sizes[4] = {13, 5, 0, 1};
+  for (int group = 1; group <= 4; ++group)
+    for (int index = 1; index <= carex_sizes[group - 1]; ++index)
+      carex_case(group, index);
+  for (int group = 1; group <= 4; ++group)
+    for (int index = 1; index <= darex_sizes[group - 1]; ++index)
+      darex_case(group, index);
 
-  int compared = 0, within = 0, clean = 0;
+  int compared = 0, within = 0, clean = 0, afc_only = 0;
   std::vector<double> ratios;
   for (const Row& r : rows) {
     if (r.slicot_ok) {
@@ -220,13 +395,18 @@ int main() {
     }
     if (r.afc_ok || !r.slicot_ok)
       ++clean;
-    ratios.push_back(r.ratio);
+    if (r.afc_ok && !r.slicot_ok)
+      ++afc_only;
+    // Time is compared only where both solved: an early failure is not a fast solve.
+    if (r.afc_ok && r.slicot_ok)
+      ratios.push_back(r.ratio);
   }
   std::sort(ratios.begin(), ratios.end());
   std::printf(
-      "summary: afc residual within 10x of SLICOT on %d of %d problems SLICOT solved; median time "
-      "ratio "
-      "afc/SLICOT %.2f\n",
-      within, compared, ratios[ratios.size() / 2]);
+      "summary: afc residual within 10x of SLICOT on %d of %d problems SLICOT solved; afc solved "
+      "%d that SLICOT did not; %d of %d problems solved or cleanly refused by afc; median time "
+      "ratio afc/SLICOT %.2f over the %zu both solved\n",
+      within, compared, afc_only, clean, static_cast<int>(rows.size()), ratios[ratios.size() / 2],
+      ratios.size());
   return 0;
 }

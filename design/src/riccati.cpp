@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -144,12 +145,17 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   const double h_norm =
       std::max(1.0, std::sqrt(a.squaredNorm() * 2 + alpha * alpha * g.squaredNorm() +
                               q.squaredNorm() / (alpha * alpha)));
-  if (closest <= options.boundary_tolerance * h_norm || sdim != n) {
+  // Eigenvalues within the tolerance of the axis are not rejected outright: CAREX 2.8 has a
+  // stabilising solution with Hamiltonian eigenvalues within 1e-10 ||H|| of it. The split must
+  // be n / n, and the solution must pass the residual and closed-loop checks below; a near-axis
+  // spectrum is reported in `reason` as an ill-conditioning warning.
+  if (sdim != n || closest == 0.0) {
     return no_stabilising_solution(
         "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
         " of) the imaginary axis: no stabilising solution (is (A, B) stabilisable and (Q, A) "
         "detectable?)");
   }
+  const bool near_axis = closest <= options.boundary_tolerance * h_norm;
   Eigen::MatrixXd x;
   if (!solution_from_basis(vs.leftCols(n), n, x)) {
     return no_stabilising_solution(
@@ -189,7 +195,25 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   }
   result.closed_loop_abscissa = max_real_part(a - g * x);
   if (!(result.closed_loop_abscissa < 0.0)) {
-    return no_stabilising_solution("the computed solution does not stabilise A - G X");
+    return no_stabilising_solution(
+        near_axis ? "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
+                        " of) the imaginary axis: no stabilising solution (is (A, B) "
+                        "stabilisable and (Q, A) detectable?)"
+                  : "the computed solution does not stabilise A - G X");
+  }
+  if (near_axis && residual > 1e-8) {
+    return no_stabilising_solution(
+        "the Hamiltonian has eigenvalues within " + std::to_string(closest) +
+        " of the imaginary axis and the solution's relative residual is " +
+        std::to_string(residual) + ": no reliable stabilising solution");
+  }
+  if (near_axis) {
+    char warning[160];
+    std::snprintf(warning, sizeof warning,
+                  "warning: Hamiltonian eigenvalues within %.3g of the imaginary axis (ill-"
+                  "conditioned; closed-loop abscissa %.3g)",
+                  closest, result.closed_loop_abscissa);
+    result.reason = warning;
   }
   result.status = RiccatiStatus::kOk;
   result.x = std::move(x);

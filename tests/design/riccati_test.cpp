@@ -74,6 +74,23 @@ TEST(Care, RandomProblemsAreSolvedToRoundOff) {
   }
 }
 
+// A lightly damped, controllable oscillator with a tiny Q: the Hamiltonian's eigenvalues lie within
+// 1e-10 ||H|| of the axis, yet a stabilising solution exists (as in CAREX 2.8, which SLICOT
+// solves). It is returned, verified, with a warning.
+TEST(Care, NearAxisSpectraAreSolvedAndFlagged) {
+  const Eigen::Matrix2d a = (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
+  const Eigen::Vector2d b(0, 1);
+  const Eigen::Matrix2d q = 1e-22 * Eigen::Matrix2d::Identity();
+  const RiccatiResult r = solve_care(a, b, q, Eigen::MatrixXd::Ones(1, 1));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NE(r.reason.find("warning"), std::string::npos) << r.reason;
+  const Eigen::Matrix2d g = b * b.transpose();
+  EXPECT_LT(care_residual(a, g, q, r.x), 1e-8);
+  EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(a - g * r.x).eigenvalues().real().maxCoeff(), 0.0);
+  // Small-q asymptotics of this LQR problem: closed-loop poles at -sqrt(q / 2) +- i.
+  EXPECT_NEAR(r.closed_loop_abscissa, -std::sqrt(0.5e-22), 0.01 * std::sqrt(0.5e-22));
+}
+
 TEST(Care, ReportsMissingSolutionsAndBadInput) {
   // An undamped oscillator that nothing can reach, with Q = 0: eigenvalues +-i stay on the axis.
   const Eigen::Matrix2d osc = (Eigen::Matrix2d() << 0, 1, -1, 0).finished();

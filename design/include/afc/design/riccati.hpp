@@ -20,9 +20,11 @@ enum class RiccatiStatus {
 struct RiccatiOptions {
   int max_newton_steps = 8;  ///< refinement after the Schur solve (stops when it stops helping)
   /// Newton steps run only while the relative residual is above this; 0 always refines.
-  double refinement_threshold = 1e-14;
-  /// |Re lambda| (CARE) or ||lambda| - 1| (DARE) below this times the matrix norm counts as on
-  /// the boundary: no stabilising solution.
+  double refinement_threshold = 1e-15;
+  /// DARE: ||lambda| - 1| below this counts as on the unit circle (no stabilising solution).
+  /// CARE: |Re lambda| below this times ||H|| marks a near-axis spectrum; the solve still runs
+  /// and the solution is accepted only if it stabilises A - G X with a relative residual below
+  /// 1e-8, with a warning in `reason` (CAREX 2.8 is such a problem).
   double boundary_tolerance = 1e-10;
 };
 
