@@ -25,6 +25,7 @@ add_subdirectory(design)
 add_subdirectory(tuning)
 add_subdirectory(examples)
 add_subdirectory(cli)
+include(AfcInstall)
 
 if(AFC_BUILD_TESTS)
   enable_testing()

@@ -47,3 +47,38 @@ add_dependencies(integration_tests afc)
 # The papers' examples (afc reproduce), label `reproduction`.
 afc_add_test_suite(reproduction_tests LABEL reproduction
   SOURCES reproduction/reproductions_test.cpp LIBS afc_examples)
+
+# The bad-input catalogue (tests/bad_input/catalogue.json, docs/reliability.md), label `bad_input`:
+# one driver runs the afc binary on every case. Discovered when ctest runs, so that a case added to
+# the catalogue is picked up without rebuilding.
+add_executable(bad_input_tests bad_input/bad_input_test.cpp)
+target_link_libraries(bad_input_tests PRIVATE afc_runtime_io GTest::gtest_main)
+target_include_directories(bad_input_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+afc_set_warnings(bad_input_tests)
+target_compile_definitions(bad_input_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
+                           AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bad_input_tests afc)
+gtest_discover_tests(bad_input_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     DISCOVERY_MODE PRE_TEST PROPERTIES LABELS bad_input DISCOVERY_TIMEOUT 60)
+
+# Writes the catalogue's frozen base files of the schemes `afc tune` does not produce (run by hand;
+# see the file's comment).
+add_executable(bad_input_make_base_files EXCLUDE_FROM_ALL bad_input/make_base_files.cpp)
+target_link_libraries(bad_input_make_base_files PRIVATE afc_runtime_io afc_examples)
+afc_set_warnings(bad_input_make_base_files)
+
+# The soak (tests/soak, docs/reliability.md), label `soak`: 10^7 steps of every projection-based
+# scheme under adversarial bounded inputs (AFC_SOAK_STEPS overrides the count).
+add_executable(soak_tests soak/soak_test.cpp)
+target_link_libraries(soak_tests PRIVATE afc_examples GTest::gtest_main)
+target_include_directories(soak_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+afc_set_warnings(soak_tests)
+gtest_discover_tests(soak_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS soak TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+
+# The installed package: cmake --install, find_package(afc) from examples/embed, pkg-config.
+add_test(NAME embed_installed_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_installed_package.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(embed_installed_package PROPERTIES LABELS integration TIMEOUT 300
+                     ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")
