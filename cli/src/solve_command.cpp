@@ -53,7 +53,7 @@ int run_solve(const std::string& kind, const std::string& problem_path, std::ost
     nlohmann::json tree;
     try {
       tree = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // syntax, and numbers out of range (1e999)
       throw io::InputError(problem_path, "", std::string("not valid JSON: ") + e.what());
     }
     const io::JsonField root(tree, problem_path);

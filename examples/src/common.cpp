@@ -6,6 +6,16 @@
 
 namespace afc::examples::detail {
 
+double duration_option(const io::JsonField& options, const char* key, double fallback) {
+  if (!options.has(key))
+    return fallback;
+  const io::JsonField f = options.at(key);
+  const double seconds = f.positive();
+  if (seconds > 1e5)
+    f.fail("must be at most 100000 s");
+  return seconds;
+}
+
 std::size_t column(const design::Trace& trace, const std::string& name) {
   const auto it = std::find(trace.columns.begin(), trace.columns.end(), name);
   if (it == trace.columns.end())

@@ -33,6 +33,10 @@ Run simulate_run(const std::string& label, const design::Plant& plant, Controlle
   return Run{label, std::move(r.trace), std::move(r.metrics)};
 }
 
+/// The option `key` (seconds of simulated time): > 0 and at most 1e5 s (a longer run is a typo,
+/// not an experiment), else `fallback` when absent. Fails naming the field otherwise.
+double duration_option(const io::JsonField& options, const char* key, double fallback);
+
 /// Index of `name` in the trace columns (throws std::logic_error when absent).
 std::size_t column(const design::Trace& trace, const std::string& name);
 

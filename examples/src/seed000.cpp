@@ -15,7 +15,7 @@ namespace {
 
 ReproductionResult drift(const io::JsonField& options) {
   options.require_only({"duration", "radius", "zeta"});
-  const double duration = options.has("duration") ? options.at("duration").positive() : 1000.0;
+  const double duration = duration_option(options, "duration", 1000.0);
   const double radius = options.has("radius") ? options.at("radius").positive() : 1.5;
   const double zeta = options.has("zeta") ? options.at("zeta").number() : 1.0;
   if (!(zeta >= 1.0 && zeta <= 2.0))
@@ -72,7 +72,7 @@ ReproductionResult robustness(const io::JsonField& options) {
   options.require_only({"switching_gain", "duration"});
   const double gain =
       options.has("switching_gain") ? options.at("switching_gain").positive() : 20.0;
-  const double duration = options.has("duration") ? options.at("duration").positive() : 10.0;
+  const double duration = duration_option(options, "duration", 10.0);
   design::GpRobustFnnSpec spec;
   spec.base.order = 2;
   spec.base.sample_time = 1e-4;

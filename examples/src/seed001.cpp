@@ -24,7 +24,7 @@ ReproductionResult run(const io::JsonField& options) {
       forms.push_back(static_cast<runtime::CompensatorForm>(
           f->element(i).choice({"literal", "exact", "robust"})));
   }
-  const double duration = options.has("duration") ? options.at("duration").positive() : 10.0;
+  const double duration = duration_option(options, "duration", 10.0);
   runtime::ObservationErrorSignal signal = runtime::ObservationErrorSignal::kOracle;
   if (auto e = options.find("error_signal"))
     signal = e->choice({"oracle", "output_only"}) == 0
@@ -133,7 +133,7 @@ ReproductionResult flexible_joint(const io::JsonField& options) {
   options.require_only({"gains", "duration", "noise_variance", "noise_seed"});
   const bool printed =
       options.has("gains") && options.at("gains").choice({"text", "printed_p"}) == 1;
-  const double duration = options.has("duration") ? options.at("duration").positive() : 40.0;
+  const double duration = duration_option(options, "duration", 40.0);
   const double variance =
       options.has("noise_variance") ? options.at("noise_variance").number_at_least(0.0) : 0.1;
   long seed = 1;
@@ -191,10 +191,8 @@ ReproductionResult flexible_joint(const io::JsonField& options) {
 // Ex. 2 and Ex. 3 with type-1 (one width) and type-2 sets; the sums of Table 1.
 ReproductionResult type1_vs_type2(const io::JsonField& options) {
   options.require_only({"example2_duration", "example3_duration", "type1_width"});
-  const double t2 =
-      options.has("example2_duration") ? options.at("example2_duration").positive() : 10.0;
-  const double t3 =
-      options.has("example3_duration") ? options.at("example3_duration").positive() : 5.0;
+  const double t2 = duration_option(options, "example2_duration", 10.0);
+  const double t3 = duration_option(options, "example3_duration", 5.0);
   const double w1 = options.has("type1_width") ? options.at("type1_width").positive() : 0.6;
   struct Case {
     const char* label;

@@ -23,7 +23,7 @@ ReproductionResult run(const io::JsonField& options) {
         a->element(i).fail("alpha must lie in [0, 1]");
     }
   }
-  const double duration = options.has("duration") ? options.at("duration").positive() : 20.0;
+  const double duration = duration_option(options, "duration", 20.0);
   long seed = 1;
   if (auto s = options.find("disturbance_seed")) {
     seed = s->integer();
@@ -162,7 +162,7 @@ ReproductionResult coupled(const io::JsonField& options) {
         a->element(i).fail("alpha must lie in [0, 1]");
     }
   }
-  const double duration = options.has("duration") ? options.at("duration").positive() : 20.0;
+  const double duration = duration_option(options, "duration", 20.0);
   const design::FixedSpringPendulums plant(design::FixedSpringPendulumsParams{});
   design::Scenario s;
   s.duration = duration;
@@ -191,7 +191,7 @@ ReproductionResult robot(const io::JsonField& options) {
   if (!(alpha >= 0.0 && alpha <= 1.0))
     options.at("alpha").fail("must lie in [0, 1]");
   const double rho = options.has("rho") ? options.at("rho").number_at_least(0.0) : 0.5;
-  const double duration = options.has("duration") ? options.at("duration").positive() : 20.0;
+  const double duration = duration_option(options, "duration", 20.0);
   const design::UniformRodArm arm(design::UniformRodArmParams{});
   // Table 1: four initial states and observer initial states.
   const Eigen::Vector4d x0[4] = {

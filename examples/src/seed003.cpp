@@ -30,7 +30,7 @@ ReproductionResult run(const io::JsonField& options) {
                                                     : runtime::FuzzyNeuralLaw::kGradient;
   const double sample_time =
       options.has("sample_time") ? options.at("sample_time").positive() : 1e-3;
-  const double duration = options.has("duration") ? options.at("duration").positive() : 5.0;
+  const double duration = duration_option(options, "duration", 5.0);
 
   const design::GyroscopeSurrogate plant({});
   design::Scenario s;

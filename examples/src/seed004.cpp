@@ -33,7 +33,7 @@ ReproductionResult run(const io::JsonField& options) {
     }
   }
   const bool unbounded = options.has("unbounded") ? options.at("unbounded").boolean() : true;
-  const double duration = options.has("duration") ? options.at("duration").positive() : 10.0;
+  const double duration = duration_option(options, "duration", 10.0);
   if (unbounded)
     bounds.insert(bounds.begin(), std::numeric_limits<double>::infinity());
 

@@ -332,11 +332,8 @@ frozen_text("frozen_nan_literal", "NaN/Inf",
             "a NaN token (Python's json writes one; JSON has none)")
 frozen_text("frozen_inf_literal", "NaN/Inf",
             first(GP_TEXT, '"learning_rate": 10.0', '"learning_rate": 1e999'),
-            "1e999",
-            "a number too large for a double (an infinity written as a literal)",
-            known_bug="exit code 1 and no file name: 'error: [json.exception.out_of_range.406] "
-            "number overflow parsing '1e999'' (frozen_file.cpp parse() catches only "
-            "nlohmann::json::parse_error, not out_of_range)")
+            "not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'",
+            "a number too large for a double (an infinity written as a literal)")
 frozen("frozen_checksum_mismatch", "checksum", GP,
        setter("controller", "adaptation", "learning_rate", Num("11.0")),
        "checksum: mismatch: the file states sha256:",
@@ -447,16 +444,12 @@ frozen("frozen_non_hurwitz_kappa", "non-Hurwitz gains", GP,
        "kappa negated (Lambda not Hurwitz): no positive definite P can solve the equation")
 frozen("frozen_certificate_not_hurwitz", "non-Hurwitz gains", GP,
        setter("certificate", "lambda_max_real_part", Num("0.5")),
-       "certificate.lambda_max_real_part: Lambda is not Hurwitz",
+       "certificate.lambda_max_real_part: states 0.5 but the stored parameters give -1",
        "the certificate itself states an unstable Lambda")
 frozen("frozen_certificate_stale", "range", GP,
        setter("certificate", "p_min_eigenvalue", Num("1000.0")),
        "certificate.p_min_eigenvalue: states 1000 but the stored parameters give 2.92893",
-       "a gp_robust_fnn certificate whose stated lambda_min(P) is not P's",
-       known_bug="accepted (exit 0): for gp_robust_fnn the stated certificate figures "
-       "(p_min_eigenvalue, q_min_eigenvalue, relative_residual, lambda_max_real_part, equation) "
-       "are not compared with the recomputed ones, and afc verify prints the stale figure next to "
-       "'ok' (docs/frozen-file.md limits the check to the four newer schemes)")
+       "a gp_robust_fnn certificate whose stated lambda_min(P) is not P's")
 frozen("frozen_huge_order", "huge sizes", GP, setter("dimensions", "order", Num("1000000")),
        "dimensions.order: must lie in [1, 64]",
        "a million-state controller")
@@ -603,11 +596,8 @@ problem("solve_nan_literal", "NaN/Inf", "lyap",
         "a NaN token, as Python's json writes it")
 problem("solve_inf_literal", "NaN/Inf", "lyap",
         '{"A": [[0, 1], [1e999, -3]], "Q": [[1, 0], [0, 1]]}\n',
-        "1e999",
-        "a number too large for a double",
-        known_bug="exit code 1 and no file name: 'error: [json.exception.out_of_range.406] "
-        "number overflow parsing '1e999'' (solve_command.cpp catches only "
-        "nlohmann::json::parse_error)")
+        "not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'",
+        "a number too large for a double")
 problem("solve_q_not_symmetric", "P/Q not positive definite", "lyap",
         {"A": [[0, 1], [-2, -3]], "Q": [[1, 0.5], [0, 1]]},
         "Q: must be symmetric",
@@ -645,11 +635,8 @@ reproduce("reproduce_negative_radius", "negative widths", "radius: 1.5", "radius
           "options.radius: must be > 0, got -1.5",
           "a negative projection radius m_a")
 reproduce("reproduce_huge_duration", "huge sizes", "duration: 10.0", "duration: 1.0e300",
-          "options.duration: ",
-          "a 10^300-second run",
-          known_bug="afc reproduce accepts options.duration = 1e300 for seed000_parameter_drift "
-          "and exits 0 with a zero-step run (lround overflow: findings say "
-          "'||a_hat(-2147483648)||'); there is no upper bound on the duration")
+          "options.duration: must be at most 100000 s",
+          "a 10^300-second run")
 
 
 # --- Write ------------------------------------------------------------------------------------

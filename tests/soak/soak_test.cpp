@@ -394,22 +394,15 @@ TEST(Soak, GpRobustFnnWithZetaOneStaysOnTheSphere) {
   expect_sound("gp_robust_fnn zeta = 1", soak(h, steps, 2), steps);
 }
 
-// Known bug: with b_hat_projection the gain block theta_{n+1} is projected onto w^T theta >= b_min
-// after the clip to zeta m, which can leave it (slightly) outside the ball. Skips while the bug is
-// there, so the test starts to count once it is fixed.
+// With b_hat_projection the gain block is projected onto w^T theta >= b_min and must stay inside
+// the ball as well (found by this soak: the half-space step used to leave it; fixed by moving to
+// the nearest point of the intersection).
 TEST(Soak, GpRobustFnnWithGainProjectionStaysInsideZetaM) {
   runtime::GpRobustFnnParams p = examples::seed000_smooth_params();
   p.b_hat_projection = true;
   const std::uint64_t steps = soak_steps();
   GpHarness h(p);
   const SoakReport r = soak(h, steps, 5);
-  if (r.violation.find("theta block 3: ") != std::string::npos) {
-    print("gp_robust_fnn b_hat_projection", r);
-    GTEST_SKIP() << "known bug: GpRobustFnnController with b_hat_projection = true applies "
-                    "project_gain_block after clip_to_ball, so ||theta_{n+1}|| can exceed zeta m "
-                    "("
-                 << r.violation << ")";
-  }
   expect_sound("gp_robust_fnn b_hat_projection", r, steps);
 }
 
@@ -429,24 +422,16 @@ TEST(Soak, HybridPetriFnnWithTwoOutputsStaysInsideZetaM) {
 // With an output limit (the embedded configuration): without one, see
 // ObserverIt2FnnWithoutOutputLimitKeepsAdapting.
 //
-// Known bug: SimplifiedIntervalFnn's q gradient is 0/0 = NaN when q_r = 1 (or q_l = 0) and the
-// lower firing strengths are subnormal (an input ~17 to 18 widths outside the sets: d_r^2
-// underflows to 0), and the controller adds it to theta unchecked; clip_box lets NaN through, so
-// q becomes NaN for good, g_hat is NaN and every later step is held (the controller is dead even
-// for zero inputs). Skips while that happens, so the test starts to count once it is fixed.
+// Found by this soak: SimplifiedIntervalFnn's q gradient was 0/0 = NaN when q_r = 1 (or q_l = 0)
+// and the lower firing strengths were subnormal (an input ~17 widths outside the sets), and the
+// controller added it to theta unchecked. Fixed twice over: the lower sums count as vanished
+// below 1e-100 of the upper ones, and a non-finite regressor now discards the update.
 TEST(Soak, ObserverIt2FnnStaysInsideItsBoxes) {
   runtime::ObserverIt2FnnParams p = examples::seed001_example2_params();
   p.output_limit = 1000.0;
   const std::uint64_t steps = soak_steps();
   ObserverHarness h(p);
   const SoakReport r = soak(h, steps, 4);
-  if (r.violation.find(" q entry [") != std::string::npos &&
-      r.violation.find(" is NaN") != std::string::npos) {
-    print("observer_it2_fnn", r);
-    GTEST_SKIP() << "known bug: a NaN q gradient of SimplifiedIntervalFnn (d^2 underflow with q at "
-                    "the edge of [0, 1]) enters theta unchecked ("
-                 << r.violation << "); the boxes held until then";
-  }
   expect_sound("observer_it2_fnn", r, steps);
 }
 
@@ -461,25 +446,11 @@ TEST(Soak, ObserverIt2FnnWithKnownGStaysInsideItsBox) {
   expect_sound("observer_it2_fnn known g", soak(h, steps, 7), steps);
 }
 
-// Known bug: without an output limit the compensator term E_g |u_{k-1}| (the algebraic loop
-// u <-> u_s broken with the previous sample) makes |u_k| ~ (E_g / g_hat) |u_{k-1}|, which grows
-// geometrically once E_g > g_hat: under a bounded persistent error u reaches ~1e155 within about
-// 100 steps, overflows, and is then held (adaptation skipped) from then on. The boxes still hold,
-// but the controller has stopped working. Skips while that happens, so the test starts to count
-// once it is fixed.
+// Found by this soak: without an output limit the compensator term E_g |u_{k-1}| (the loop
+// u <-> u_s broken with the previous sample) made |u_k| ~ (E_g / g_hat) |u_{k-1}| grow
+// geometrically once E_g > g_hat, until u overflowed and was held for good. afc now limits the E_g
+// the compensator uses to half the divisor (a contraction), so the controller keeps adapting.
 TEST(Soak, ObserverIt2FnnWithoutOutputLimitKeepsAdapting) {
-  const std::uint64_t probe = std::min<std::uint64_t>(soak_steps(), 100000);
-  {
-    ObserverHarness h(examples::seed001_example2_params());
-    const SoakReport r = soak(h, probe, 8);
-    if (r.violation.empty() && r.held_steps > probe / 100) {
-      print("observer_it2_fnn no output limit", r);
-      GTEST_SKIP() << "known bug: observer_it2_fnn without an output limit holds its output in "
-                   << r.held_steps << " of " << probe
-                   << " steps (u overflowed: the E_g |u_{k-1}| compensator recursion diverges "
-                      "once E_g > g_hat)";
-    }
-  }
   const std::uint64_t steps = soak_steps();
   ObserverHarness h(examples::seed001_example2_params());
   expect_sound("observer_it2_fnn no output limit", soak(h, steps, 8), steps);

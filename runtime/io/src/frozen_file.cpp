@@ -395,6 +395,16 @@ void verify_certificate(const JsonField& root, const GpRobustFnnParams& p) {
       << residual << " > " << kResidualTolerance << ")";
     c.at("P").fail(s.str());
   }
+  // The figures the certificate states must be the ones the stored parameters give: a stale or
+  // edited certificate is rejected by name, as for every other scheme.
+  const JsonField stated = root.at("certificate");
+  if (stated.at("equation").string() != Certificate{}.equation)
+    stated.at("equation").fail("must be '" + Certificate{}.equation + "'");
+  check_stated_residual(stated.at("relative_residual"));
+  check_stated(stated.at("p_min_eigenvalue"), min_eigenvalue(p.lyapunov_p), p.lyapunov_p.norm());
+  check_stated(stated.at("q_min_eigenvalue"), min_eigenvalue(p.lyapunov_q), p.lyapunov_q.norm());
+  const Eigen::MatrixXd lambda = runtime::companion_matrix(p.kappa);
+  check_stated_abscissa(stated.at("lambda_max_real_part"), lambda, spectral_abscissa(lambda));
 }
 
 Certificate read_certificate(const JsonField& root) {
@@ -1310,7 +1320,7 @@ FrozenFile parse(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, and numbers out of range (1e999)
     throw InputError(source, "", std::string("not valid JSON: ") + e.what());
   }
   const JsonField root(j, source);

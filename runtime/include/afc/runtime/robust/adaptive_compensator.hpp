@@ -14,7 +14,8 @@ enum class CompensatorForm {
 };
 
 /// Bound estimates E_f, E_g, d of eq. (34): E_f' = gamma_Ef |s|, E_g' = gamma_Eg |s| |u|,
-/// d' = gamma_d |s|, each frozen once it reaches its cap (Remark 2). Non-decreasing.
+/// d' = gamma_d |s|, each stopped at its cap (Remark 2; an Euler step never passes it).
+/// Non-decreasing.
 template <typename Scalar>
 struct CompensatorBounds {
   Scalar e_f = Scalar(0), e_g = Scalar(0), d = Scalar(0);
@@ -22,13 +23,14 @@ struct CompensatorBounds {
   void update(const Scalar& s, const Scalar& u_previous, double gamma_ef, double gamma_eg,
               double gamma_d, double cap, double dt) noexcept {
     using std::abs;
-    const Scalar as = abs(s);
-    if (e_f < Scalar(cap))
-      e_f += Scalar(dt * gamma_ef) * as;
-    if (e_g < Scalar(cap))
-      e_g += Scalar(dt * gamma_eg) * as * abs(u_previous);
-    if (d < Scalar(cap))
-      d += Scalar(dt * gamma_d) * as;
+    const Scalar as = abs(s), top(cap);
+    auto grow = [&](Scalar& v, const Scalar& increment) {
+      if (v < top)
+        v = v + increment < top ? v + increment : top;
+    };
+    grow(e_f, Scalar(dt * gamma_ef) * as);
+    grow(e_g, Scalar(dt * gamma_eg) * as * abs(u_previous));
+    grow(d, Scalar(dt * gamma_d) * as);
   }
 };
 

@@ -314,11 +314,30 @@ class GpRobustFnnController {
   // b_hat stays away from zero at this operating point (optional; specs A.11 item 9).
   template <typename Block>
   void project_gain_block(Block theta_gain) noexcept {
+    using std::sqrt;
     const Scalar floor(params_.b_hat_floor);
     const Scalar value = weights_.dot(theta_gain);
     if (value >= floor)
       return;
-    theta_gain += ((floor - value) / weights_.squaredNorm()) * weights_;
+    const Scalar w2 = weights_.squaredNorm();
+    theta_gain += ((floor - value) / w2) * weights_;
+    if (!(params_.law == AdaptationLaw::kGeneralizedProjection && params_.clip_to_outer_radius))
+      return;
+    // The half-space step can leave the ball ||theta|| <= zeta m that the clip established. The
+    // point now lies on the hyperplane w^T theta = b_min, whose part inside the ball is a ball of
+    // radius rho around c = b_min w / ||w||^2; moving to its nearest point keeps both constraints.
+    const Scalar outer(params_.zeta * params_.radii[params_.order + 1]);
+    if (!(theta_gain.squaredNorm() > outer * outer))
+      return;
+    const Scalar c2 = floor * floor / w2;
+    const Scalar rho2 = outer * outer - c2;
+    if (!(rho2 > Scalar(0)))
+      return;  // the floor lies outside the ball: keep the floor (b_hat's guard comes first)
+    const Scalar shift = floor / w2;  // c = shift w
+    const Scalar rest = sqrt((theta_gain - shift * weights_).squaredNorm());
+    const Scalar rho = sqrt(rho2) * Scalar(1.0 - 1e-15);
+    if (rest > rho)
+      theta_gain = shift * weights_ + (rho / rest) * (theta_gain - shift * weights_);
   }
 
   GpRobustFnnParams params_;

@@ -172,8 +172,20 @@ class ObserverIt2FnnController {
         g_sign = g_hat >= Scalar(0) ? Scalar(1) : Scalar(-1);
       }
       const Scalar u_prev = previous_[static_cast<std::size_t>(i)];
+      // The loop u <-> u_s is broken with u_{k-1} (specs 4.4), so the E_g |u_{k-1}| term makes
+      // |u_k| grow like (E_g / |g_hat + eps sgn|) |u_{k-1}|: geometric growth, then overflow,
+      // once the estimate E_g passes the divisor. afc limits the E_g the compensator uses to half
+      // the divisor, which keeps that recursion a contraction (factor <= 1/2); E_g itself still
+      // follows (34).
+      CompensatorBounds<Scalar> bounds = ch.bounds;
+      if (!known_g) {
+        using std::abs;
+        const Scalar limit = Scalar(0.5) * abs(divisor);
+        if (bounds.e_g > limit)
+          bounds.e_g = limit;
+      }
       const Scalar u_s =
-          adaptive_compensator(s, x_term, u_prev, ch.bounds, params_.eps, double_of(g_sign),
+          adaptive_compensator(s, x_term, u_prev, bounds, params_.eps, double_of(g_sign),
                                params_.compensator, params_.smoothing);
       Scalar kc_e(0);
       for (int k = 0; k < n; ++k)
@@ -192,8 +204,23 @@ class ObserverIt2FnnController {
       ch.s = s;
       ch.e1 = e1;
     }
-    // Adaptation and observers, after every output is known (one Euler step each).
+    // Adaptation and observers, after every output is known (one Euler step each). A non-finite
+    // regressor (an overflow far outside the sets) discards the whole update, so the adaptive
+    // state stays finite; the output of this step is kept.
     const double dt = params_.sample_time;
+    {
+      using std::isfinite;
+      for (int i = 0; i < p; ++i) {
+        const Channel& ch = channels_[static_cast<std::size_t>(i)];
+        if (!isfinite(ch.grad_f.sum()) || (ch.grad_g.size() > 0 && !isfinite(ch.grad_g.sum())) ||
+            !isfinite(ch.s)) {
+          faults_ |= kFaultNonFiniteOutput;
+          for (int j = 0; j < p; ++j)
+            previous_[static_cast<std::size_t>(j)] = u[j];
+          return;
+        }
+      }
+    }
     for (int i = 0; i < p; ++i) {
       Channel& ch = channels_[static_cast<std::size_t>(i)];
       const Eigen::Index m = ch.theta_f.size() - 2;

@@ -162,7 +162,9 @@ class SimplifiedIntervalFnn {
     // (lower = upper^(wide/narrow)^2). A weight q = 1 on the lower sums would then give 0/0; the
     // lower sums carry no information there, so that side falls back to its q = 0 limit (the
     // upper memberships alone) and its q gradient is 0.
-    const bool lower_vanished = !(sum_l > Scalar(0));
+    // "Vanished" is relative: sum_u >= 1 after the rescaling, and below 1e-100 the squared
+    // denominator of the q gradient would underflow.
+    const bool lower_vanished = !(sum_l > Scalar(1e-100) * sum_u);
     const Scalar qr = lower_vanished ? Scalar(0) : q_r, ql = lower_vanished ? Scalar(1) : q_l;
     const Scalar d_r = qr * sum_l + (Scalar(1) - qr) * sum_u;
     const Scalar d_l = ql * sum_u + (Scalar(1) - ql) * sum_l;
