@@ -345,9 +345,12 @@ nlohmann::json cost_to_json(const tuning::CostWeights& w) {
 }
 
 TuneConfig load_tune_config(const std::string& path) {
+  return parse_tune_config(io::read_file(path), path);
+}
+
+TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   TuneConfig config;
   config.path = path;
-  const std::string text = io::read_file(path);
   config.sha256 = io::sha256_hex(text);
   const nlohmann::json tree = parse_yaml_as_json(text, path);
   const JsonField root(tree, path);

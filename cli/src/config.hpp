@@ -24,6 +24,8 @@ struct TuneConfig {
 
 /// Reads and validates the whole config; every error is io::InputError(path, field, reason).
 TuneConfig load_tune_config(const std::string& path);
+/// The same from the config's text (`path` names it in messages); the fuzz target's entry.
+TuneConfig parse_tune_config(const std::string& text, const std::string& path);
 
 /// Plant and scenario sections, shared by configs and frozen files.
 std::shared_ptr<const design::Plant> read_plant(const io::JsonField& plant);

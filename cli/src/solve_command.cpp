@@ -49,7 +49,20 @@ int run_solve(const std::string& kind, const std::string& problem_path, std::ost
       throw io::InputError(problem_path, "",
                            "unknown equation '" + kind + "' (expected lyap, dlyap, care or dare)");
     }
-    const std::string text = io::read_file(problem_path);
+    return solve_text(kind, io::read_file(problem_path), problem_path, out, err);
+  } catch (const io::InputError& e) {
+    err << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+int solve_text(const std::string& kind, const std::string& text, const std::string& problem_path,
+               std::ostream& out, std::ostream& err) {
+  try {
+    if (kind != "lyap" && kind != "dlyap" && kind != "care" && kind != "dare") {
+      throw io::InputError(problem_path, "",
+                           "unknown equation '" + kind + "' (expected lyap, dlyap, care or dare)");
+    }
     nlohmann::json tree;
     try {
       tree = nlohmann::json::parse(text);

@@ -11,5 +11,8 @@ namespace afc::cli {
 /// Returns the exit code: 0 solved, 1 no solution (the reason on `err`), 2 bad input.
 int run_solve(const std::string& kind, const std::string& problem_path, std::ostream& out,
               std::ostream& err);
+/// run_solve on the problem's text (`problem_path` names it in messages); the fuzz target's entry.
+int solve_text(const std::string& kind, const std::string& text, const std::string& problem_path,
+               std::ostream& out, std::ostream& err);
 
 }  // namespace afc::cli

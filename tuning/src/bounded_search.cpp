@@ -53,11 +53,22 @@ const char* describe(nlopt::result code) {
   }
 }
 
+// The algorithm named `name` (e.g. "LN_BOBYQA"), or -1. nlopt_algorithm_from_string returns -1
+// for an unknown name, which is not a value of the enum (undefined behaviour to hold in one; the
+// fuzzer's UBSan build caught it), so the names are compared instead.
+int algorithm_index(const std::string& name) {
+  for (int i = 0; i < NLOPT_NUM_ALGORITHMS; ++i) {
+    const char* known = nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(i));
+    if (known != nullptr && name == known)
+      return i;
+  }
+  return -1;
+}
+
 }  // namespace
 
 bool is_derivative_free_algorithm(const std::string& name) {
-  const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
-  if (static_cast<int>(a) < 0)
+  if (algorithm_index(name) < 0)
     return false;
   // NLopt names gradient-free algorithms GN_* and LN_*; G*/L* D* need gradients.
   return name.size() > 3 && name[1] == 'N' && name[2] == '_';
@@ -82,7 +93,9 @@ SearchResult minimize_bounded(const std::vector<TunableParameter>& parameters,
       throw std::invalid_argument("parameters." + p.name + ": " + why);
   }
   const unsigned n = static_cast<unsigned>(parameters.size());
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(options.algorithm.c_str());
+  const int algorithm = algorithm_index(options.algorithm);
+  if (algorithm < 0)
+    throw std::invalid_argument("algorithm: unknown NLopt algorithm '" + options.algorithm + "'");
   nlopt::opt opt(static_cast<nlopt::algorithm>(algorithm), n);
   nlopt::srand(options.seed);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
