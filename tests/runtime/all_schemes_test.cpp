@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "afc/examples/paper_parameters.hpp"
 #include "afc/runtime/faults.hpp"
 #include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
 #include "afc/runtime/schemes/pd_control.hpp"
 #include "runtime/allocation_counter.hpp"
-#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::runtime {
 namespace {
@@ -58,10 +58,10 @@ std::vector<SchemeUnderTest> all_schemes() {
     t.faults = [s] { return s->faults(); };
     out.push_back(t);
   }
-  out.push_back(
-      wrap("mimo_regularised_fuzzy",
-           std::make_shared<MimoRegularisedFuzzyController<double>>(examples::seed004_params(150.0)),
-           {0.5, 0, 0.25, 0}, {0, 1, 0, 0, 1, 0}, 2));
+  out.push_back(wrap(
+      "mimo_regularised_fuzzy",
+      std::make_shared<MimoRegularisedFuzzyController<double>>(examples::seed004_params(150.0)),
+      {0.5, 0, 0.25, 0}, {0, 1, 0, 0, 1, 0}, 2));
   out.push_back(
       wrap("observer_it2_fnn",
            std::make_shared<ObserverIt2FnnController<double>>(examples::seed001_example2_params()),
@@ -140,6 +140,32 @@ TEST(AllSchemes, InvalidInputsHoldAFiniteOutputRaiseAFlagAndRecover) {
       EXPECT_TRUE(std::isfinite(u[j])) << s.name;
       EXPECT_EQ(u[j], v[j]) << s.name << " input " << j;
     }
+  }
+}
+
+// Sensor faults that are not NaN: a sensor frozen at its last value for 10^4 samples while the
+// reference keeps moving and then steps by 2 (a large but valid jump). Every scheme keeps a finite
+// output, raises no non-finite fault, and returns to its nominal behaviour afterwards (finite
+// output on the nominal point again).
+TEST(AllSchemes, FrozenSensorsAndReferenceStepsKeepTheOutputFinite) {
+  for (SchemeUnderTest& s : all_schemes()) {
+    double u[8];
+    const std::vector<double> frozen = s.x;
+    std::vector<double> r = s.r;
+    std::uint32_t worst = 0;
+    for (int k = 0; k < 10000; ++k) {
+      r = s.r;
+      r[0] += 0.1 * std::sin(1e-3 * k) + (k >= 5000 ? 2.0 : 0.0);
+      s.step(frozen.data(), r.data(), u);
+      worst |= s.faults();
+      for (int j = 0; j < s.inputs; ++j)
+        ASSERT_TRUE(std::isfinite(u[j])) << s.name << " step " << k;
+    }
+    EXPECT_EQ(worst & (kFaultNonFiniteInput | kFaultNonFiniteOutput), 0u) << s.name;
+    for (int k = 0; k < 100; ++k)
+      s.step(s.x.data(), s.r.data(), u);
+    for (int j = 0; j < s.inputs; ++j)
+      EXPECT_TRUE(std::isfinite(u[j])) << s.name;
   }
 }
 
