@@ -7,6 +7,7 @@
 #include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
+#include "list_command.hpp"
 #include "reproduce_command.hpp"
 #include "solve_command.hpp"
 
@@ -163,6 +164,11 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--plots", reproduce_plots, "also draw the paper's figures as PNG (gnuplot)");
   reproduce->add_flag("--list", reproduce_list, "list the registered reproductions");
 
+  CLI::App* list = app.add_subcommand(
+      "list",
+      "List the registered schemes, the plants, the optimisers and the reproductions.\n"
+      "Example: afc list");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -180,6 +186,10 @@ int main(int argc, char** argv) {
       return run_verify(verify_params);
     if (*exporter)
       return run_export(export_params, export_format, export_out, export_name);
+    if (*list) {
+      std::cout << afc::cli::list_everything();
+      return afc::cli::kExitOk;
+    }
     if (*reproduce) {
       if (reproduce_list) {
         std::cout << afc::cli::list_reproductions();

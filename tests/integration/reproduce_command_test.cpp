@@ -49,6 +49,17 @@ TEST(ReproduceCommand, EveryExampleFolderRunsAndWritesItsFigures) {
   EXPECT_GE(folders, 8);
 }
 
+TEST(ListCommand, NamesEverySchemeOptimiserAndReproduction) {
+  ScratchDir scratch("list");
+  const CommandResult r = run_afc("list", scratch);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"gp_robust_fnn", "observer_it2_fnn", "hybrid_petri_fnn", "hinf_tracking",
+                           "mimo_regularised_fuzzy", "LN_BOBYQA", "GN_ISRES", "GN_CRS2_LM",
+                           "seed004_two_link_robot", "seed001_type1_vs_type2"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  }
+}
+
 TEST(ReproduceCommand, BadConfigsNameTheFieldAndWriteNothing) {
   ScratchDir scratch("reproduce-bad");
   const fs::path out = scratch.path() / "out";

@@ -70,7 +70,10 @@ int algorithm_index(const std::string& name) {
 bool is_derivative_free_algorithm(const std::string& name) {
   if (algorithm_index(name) < 0)
     return false;
-  // NLopt names gradient-free algorithms GN_* and LN_*; G*/L* D* need gradients.
+  // NLopt names gradient-free algorithms GN_* and LN_*; G*/L* D* need gradients. MLSL and AUGLAG
+  // are meta-algorithms that need a local optimiser afc does not configure: not offered.
+  if (name.find("MLSL") != std::string::npos || name.find("AUGLAG") != std::string::npos)
+    return false;
   return name.size() > 3 && name[1] == 'N' && name[2] == '_';
 }
 

@@ -1,0 +1,11 @@
+// afc list: what this afc knows — schemes, plants, optimisers, reproductions.
+#pragma once
+
+#include <string>
+
+namespace afc::cli {
+
+/// The text `afc list` prints.
+std::string list_everything();
+
+}  // namespace afc::cli
