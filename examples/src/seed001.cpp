@@ -185,6 +185,10 @@ ReproductionResult flexible_joint(const io::JsonField& options) {
   out.figures.push_back(
       {"error.png", "Fig. 4: tracking error", "y_r - y [rad]", {{0, "e", "e", 0.0}}});
   out.figures.push_back({"control.png", "Fig. 5: control input", "u", {{0, "u", "u", 0.0}}});
+  out.figures.push_back({"parameters.png",
+                         "||theta_f|| (weights boxed to [-W, W], q to [0, 1])",
+                         "norm",
+                         {{0, "theta0_norm", "||theta_f||", 0.0}}});
   return out;
 }
 

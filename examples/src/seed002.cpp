@@ -142,6 +142,15 @@ void two_output_figures(ReproductionResult& out, const char* name) {
   out.figures.push_back({"error_y2.png", "y_m2 - y_2", "e_2 [rad]", per_run(out.runs, "e2")});
   out.figures.push_back({"control_u1.png", "control input u_1", "u_1", per_run(out.runs, "u1")});
   out.figures.push_back({"control_u2.png", "control input u_2", "u_2", per_run(out.runs, "u2")});
+  // Blocks: theta_f1, theta_f2, theta_g11 .. theta_g22, theta_D1, theta_D2 (first run), each
+  // bounded by zeta m of its family.
+  static const char* kBlocks[] = {"f1", "f2", "g11", "g12", "g21", "g22", "D1", "D2"};
+  std::vector<Curve> norms;
+  for (int k = 0; k < 8; ++k)
+    norms.push_back({0, "theta" + std::to_string(k) + "_norm",
+                     std::string("||theta_") + kBlocks[k] + "||", 0.0});
+  out.figures.push_back(
+      {"parameters.png", "parameter norms (first run); bounds zeta m per family", "norm", norms});
 }
 
 void two_output_findings(ReproductionResult& out, const Run& r) {
