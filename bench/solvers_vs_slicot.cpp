@@ -183,6 +183,12 @@ struct Generated {
   bool exact = false;
 };
 
+// The leading height x width block of a Fortran array with leading dimension kMaxOrder.
+MatrixXd column_major(const std::vector<double>& v, int height, int width) {
+  return MatrixXd(Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>>(
+      v.data(), height, width, Eigen::OuterStride<>(kMaxOrder)));
+}
+
 std::string trimmed(const char* text, std::size_t length) {
   std::string s(text, length);
   const auto end = s.find_last_not_of(' ');
@@ -205,16 +211,13 @@ Generated carex(int group, int index) {
   e.note = trimmed(chpar, 60);
   if (info != 0 || n <= 0)
     return e;
-  auto take = [&](const std::vector<double>& v, int height, int width) {
-    return MatrixXd(Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>>(v.data(), height, width,
-                                                                        Eigen::OuterStride<>(ld)));
-  };
-  e.a = take(a, n, n);
-  e.g = take(g, n, n);
-  e.q = take(q, n, n);
+
+  e.a = column_major(a, n, n);
+  e.g = column_major(g, n, n);
+  e.q = column_major(q, n, n);
   e.exact = vec[8] != 0;
   if (e.exact)
-    e.x = take(x, n, n);
+    e.x = column_major(x, n, n);
   e.ok = true;
   return e;
 }
@@ -237,18 +240,15 @@ Generated darex(int group, int index) {
   e.note = trimmed(chpar, 60);
   if (info != 0 || n <= 0)
     return e;
-  auto take = [&](const std::vector<double>& v, int height, int width) {
-    return MatrixXd(Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>>(v.data(), height, width,
-                                                                        Eigen::OuterStride<>(ld)));
-  };
-  e.a = take(a, n, n);
-  e.b = take(b, n, m);
-  e.q = take(q, n, n);
-  e.r = take(r, m, m);
-  e.s = take(s, n, m);
+
+  e.a = column_major(a, n, n);
+  e.b = column_major(b, n, m);
+  e.q = column_major(q, n, n);
+  e.r = column_major(r, m, m);
+  e.s = column_major(s, n, m);
   e.exact = vec[9] != 0;
   if (e.exact)
-    e.x = take(x, n, n);
+    e.x = column_major(x, n, n);
   e.ok = true;
   return e;
 }

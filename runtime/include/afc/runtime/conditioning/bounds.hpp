@@ -13,6 +13,16 @@ Scalar saturate(const Scalar& u, double limit) noexcept {
   return u;
 }
 
+/// The schemes' output limit: clips u to [-limit, limit] in place and returns true when it did
+/// (the caller raises kFaultOutputSaturated). An infinite limit never clips.
+template <typename Scalar>
+bool clip_output(Scalar& u, double limit) noexcept {
+  if (!(u > Scalar(limit) || u < Scalar(-limit)))
+    return false;
+  u = saturate(u, limit);
+  return true;
+}
+
 /// Smooth bound u_M tanh(u / u_M) (seed 004, B.5): odd, slope 1 at 0, |result| < u_M.
 template <typename Scalar>
 Scalar smooth_bound(const Scalar& u, double u_max) noexcept {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "afc/runtime/adaptation/generalized_projection.hpp"
+#include "afc/runtime/conditioning/bounds.hpp"
 #include "afc/runtime/faults.hpp"
 #include "afc/runtime/robust/variable_structure.hpp"
 #include "afc/runtime/rules/grid_basis.hpp"
@@ -175,14 +176,8 @@ class GpRobustFnnController {
     Scalar u = numerator / b_hat + u_nominal;
     if (!is_finite(u))
       return hold(kFaultNonFiniteOutput);
-    const Scalar limit(params_.output_limit);
-    if (u > limit) {
-      u = limit;
+    if (clip_output(u, params_.output_limit))
       faults_ |= kFaultOutputSaturated;
-    } else if (u < -limit) {
-      u = -limit;
-      faults_ |= kFaultOutputSaturated;
-    }
 
     // Update laws (41)-(49), one forward-Euler step, staged so a non-finite update is discarded.
     const Scalar gamma(params_.learning_rate);

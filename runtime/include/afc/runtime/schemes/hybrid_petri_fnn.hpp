@@ -13,6 +13,7 @@
 
 #include "afc/runtime/adaptation/generalized_projection.hpp"
 #include "afc/runtime/adaptation/improved_projection.hpp"
+#include "afc/runtime/conditioning/bounds.hpp"
 #include "afc/runtime/conditioning/mu_switched_solve.hpp"
 #include "afc/runtime/faults.hpp"
 #include "afc/runtime/observers/error_observer.hpp"
@@ -159,13 +160,8 @@ class HybridPetriFnnController {
                      variable_structure_term(e_o_[i], params_.rho[i], params_.varpi[i]);
       if (!isfinite(value))
         return hold(u, kFaultNonFiniteOutput);
-      if (std::isfinite(params_.output_limit)) {
-        const Scalar limit(params_.output_limit);
-        if (value > limit || value < -limit) {
-          value = value > limit ? limit : -limit;
-          faults_ |= kFaultOutputSaturated;
-        }
-      }
+      if (clip_output(value, params_.output_limit))
+        faults_ |= kFaultOutputSaturated;
       u[i] = value;
     }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "afc/runtime/conditioning/bounds.hpp"
 #include "afc/runtime/conditioning/gain_guards.hpp"
 #include "afc/runtime/faults.hpp"
 #include "afc/runtime/observers/error_observer.hpp"
@@ -193,13 +194,8 @@ class ObserverIt2FnnController {
       Scalar value = (-f_hat + ri[n] - kc_e + u_s) / divisor;
       if (!isfinite(value))
         return hold(u, kFaultNonFiniteOutput);
-      if (std::isfinite(params_.output_limit)) {
-        const Scalar limit(params_.output_limit);
-        if (value > limit || value < -limit) {
-          value = value > limit ? limit : -limit;
-          faults_ |= kFaultOutputSaturated;
-        }
-      }
+      if (clip_output(value, params_.output_limit))
+        faults_ |= kFaultOutputSaturated;
       u[i] = value;
       ch.s = s;
       ch.e1 = e1;
