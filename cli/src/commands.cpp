@@ -118,6 +118,9 @@ std::string format_metrics(const design::Metrics& m, double cost) {
 TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
                           std::ostream& log, bool plots) {
   const TuneConfig config = load_tune_config(config_path);
+  // Checked before the tuning runs, not after: an output path that is an existing file.
+  if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
+    throw io::InputError(out_dir, "--out", "exists and is not a directory");
   TuneRun run;
   try {
     log << "afc tune: " << config.name << ": " << config.problem.parameters.size()

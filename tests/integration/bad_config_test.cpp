@@ -77,5 +77,19 @@ TEST(BadConfigFile, MissingFileIsReported) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
 }
 
+// An --out that is an existing regular file is refused before any tuning, and the file is kept.
+TEST(BadConfigFile, OutputPathThatIsAFileIsRefusedFirst) {
+  ScratchDir dir("out-is-file");
+  const auto out = dir.path() / "afile";
+  write_text(out, "keep me\n");
+  const CommandResult r = run_afc("tune '" + std::string(AFC_SOURCE_DIR) +
+                                      "/tests/data/quick_tune.yaml' --out '" + out.string() + "'",
+                                  dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("afile: --out: exists and is not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("afc tune:"), std::string::npos) << "the tuning ran first";
+  EXPECT_EQ(read_text(out), "keep me\n");
+}
+
 }  // namespace
 }  // namespace afc::test
