@@ -16,6 +16,20 @@ double duration_option(const io::JsonField& options, const char* key, double fal
   return seconds;
 }
 
+std::vector<double> numbers_option(const io::JsonField& options, const char* key,
+                                   std::vector<double> fallback, bool (*valid)(double),
+                                   const char* reason) {
+  const auto f = options.find(key);
+  if (!f)
+    return fallback;
+  std::vector<double> values = f->numbers();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!valid(values[i]))
+      f->element(i).fail(reason);
+  }
+  return values;
+}
+
 std::size_t column(const design::Trace& trace, const std::string& name) {
   const auto it = std::find(trace.columns.begin(), trace.columns.end(), name);
   if (it == trace.columns.end())

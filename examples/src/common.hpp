@@ -37,6 +37,12 @@ Run simulate_run(const std::string& label, const design::Plant& plant, Controlle
 /// not an experiment), else `fallback` when absent. Fails naming the field otherwise.
 double duration_option(const io::JsonField& options, const char* key, double fallback);
 
+/// The list option `key`, or `fallback` when absent; every entry must satisfy `valid`, else the
+/// entry's field fails with `reason`.
+std::vector<double> numbers_option(const io::JsonField& options, const char* key,
+                                   std::vector<double> fallback, bool (*valid)(double),
+                                   const char* reason);
+
 /// Index of `name` in the trace columns (throws std::logic_error when absent).
 std::size_t column(const design::Trace& trace, const std::string& name);
 

@@ -15,14 +15,9 @@ namespace {
 
 ReproductionResult run(const io::JsonField& options) {
   options.require_only({"alphas", "duration", "disturbance_seed", "tokens"});
-  std::vector<double> alphas = {0.1, 0.2, 0.3, 0.5, 0.75, 0.99};
-  if (auto a = options.find("alphas")) {
-    alphas = a->numbers();
-    for (std::size_t i = 0; i < alphas.size(); ++i) {
-      if (!(alphas[i] >= 0.0 && alphas[i] <= 1.0))
-        a->element(i).fail("alpha must lie in [0, 1]");
-    }
-  }
+  const std::vector<double> alphas = numbers_option(
+      options, "alphas", {0.1, 0.2, 0.3, 0.5, 0.75, 0.99},
+      [](double v) { return v >= 0.0 && v <= 1.0; }, "alpha must lie in [0, 1]");
   const double duration = duration_option(options, "duration", 20.0);
   long seed = 1;
   if (auto s = options.find("disturbance_seed")) {
@@ -163,14 +158,9 @@ void two_output_findings(ReproductionResult& out, const Run& r) {
 
 ReproductionResult coupled(const io::JsonField& options) {
   options.require_only({"alphas", "duration"});
-  std::vector<double> alphas = {0.3, 0.99};
-  if (auto a = options.find("alphas")) {
-    alphas = a->numbers();
-    for (std::size_t i = 0; i < alphas.size(); ++i) {
-      if (!(alphas[i] >= 0.0 && alphas[i] <= 1.0))
-        a->element(i).fail("alpha must lie in [0, 1]");
-    }
-  }
+  const std::vector<double> alphas = numbers_option(
+      options, "alphas", {0.3, 0.99}, [](double v) { return v >= 0.0 && v <= 1.0; },
+      "alpha must lie in [0, 1]");
   const double duration = duration_option(options, "duration", 20.0);
   const design::FixedSpringPendulums plant(design::FixedSpringPendulumsParams{});
   design::Scenario s;

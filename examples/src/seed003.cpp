@@ -16,14 +16,8 @@ double psi_model(double t) {  // 125 / (s + 5)^3 step response (specs 7.5)
 
 ReproductionResult run(const io::JsonField& options) {
   options.require_only({"rhos", "fuzzy_neural_law", "sample_time", "duration"});
-  std::vector<double> rhos = {0.5, 0.1};
-  if (auto r = options.find("rhos")) {
-    rhos = r->numbers();
-    for (std::size_t i = 0; i < rhos.size(); ++i) {
-      if (!(rhos[i] > 0.0))
-        r->element(i).fail("rho must be > 0");
-    }
-  }
+  const std::vector<double> rhos = numbers_option(
+      options, "rhos", {0.5, 0.1}, [](double v) { return v > 0.0; }, "rho must be > 0");
   runtime::FuzzyNeuralLaw law = runtime::FuzzyNeuralLaw::kComposite;
   if (auto l = options.find("fuzzy_neural_law"))
     law = l->choice({"composite", "gradient"}) == 0 ? runtime::FuzzyNeuralLaw::kComposite

@@ -24,14 +24,9 @@ design::Scenario paper_scenario(double duration) {
 
 ReproductionResult run(const io::JsonField& options) {
   options.require_only({"bounds", "unbounded", "duration"});
-  std::vector<double> bounds = {150.0, 100.0, 50.0};
-  if (auto b = options.find("bounds")) {
-    bounds = b->numbers();
-    for (std::size_t i = 0; i < bounds.size(); ++i) {
-      if (!(bounds[i] > 0.0))
-        b->element(i).fail("an input bound must be > 0");
-    }
-  }
+  std::vector<double> bounds = numbers_option(
+      options, "bounds", {150.0, 100.0, 50.0}, [](double v) { return v > 0.0; },
+      "an input bound must be > 0");
   const bool unbounded = options.has("unbounded") ? options.at("unbounded").boolean() : true;
   const double duration = duration_option(options, "duration", 10.0);
   if (unbounded)
