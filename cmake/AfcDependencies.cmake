@@ -16,6 +16,21 @@ target_link_libraries(CSDP::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).
 find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+# tuning: Ipopt (interior point, exact or finite-difference gradients). pkg-config only; kept out
+# of public headers (the adapter is one source file).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# tuning: Ceres (Levenberg-Marquardt on residual time series; ceres::Jet for forward-mode AD).
+find_package(Ceres 2.1 REQUIRED CONFIG)
+# tuning: sparse least squares for the identification of consequent parameters (SPQR, CHOLMOD).
+# SuiteSparse 5 ships no CMake or pkg-config files: headers in /usr/include/suitesparse.
+find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SPQR_LIBRARY spqr REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(afc::suitesparse INTERFACE IMPORTED)
+target_include_directories(afc::suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(afc::suitesparse INTERFACE ${SPQR_LIBRARY} ${CHOLMOD_LIBRARY}
+                      ${SUITESPARSECONFIG_LIBRARY} LAPACK::LAPACK)
 # tuning: parallel evaluation of scenarios.
 find_package(Threads REQUIRED)
 # cli: YAML configs and the command line.

@@ -34,6 +34,14 @@ afc_add_test_suite(design_tests LABEL unit
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
 
+# The tuning layer: one *_test.cpp per component, globbed so that a component adds its test file
+# without editing this list.
+file(GLOB AFC_TUNING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuning/*_test.cpp)
+if(AFC_TUNING_TEST_SOURCES)
+  afc_add_test_suite(tuning_tests LABEL unit SOURCES ${AFC_TUNING_TEST_SOURCES}
+    LIBS afc_tuning afc_examples Ceres::ceres)
+endif()
+
 afc_add_test_suite(integration_tests LABEL integration
   SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp integration/solve_command_test.cpp
           integration/header_export_test.cpp integration/scenario_set_test.cpp
