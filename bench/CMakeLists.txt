@@ -35,3 +35,8 @@ afc_set_warnings(scheme_step_bench)
 add_executable(closed_loop_bench closed_loop_bench.cpp)
 target_link_libraries(closed_loop_bench PRIVATE afc_examples benchmark::benchmark_main)
 afc_set_warnings(closed_loop_bench)
+
+# The tuned controllers against the papers' own values (plain executable; docs/tuning-results.md).
+add_executable(tuning_vs_paper tuning_vs_paper.cpp)
+target_link_libraries(tuning_vs_paper PRIVATE afc_examples)
+afc_set_warnings(tuning_vs_paper)

@@ -1,16 +1,18 @@
 // afc's matrix-equation solvers against SLICOT (SB03MD for Lyapunov, SB02MD for CARE/DARE) in
 // the same run, on a generated suite. Prints, per problem, both relative residuals (computed by the
-// same formula) and the time ratio afc/SLICOT, then a summary line. docs/performance.md keeps the
-// table.
+// same formula) and the time ratio afc/SLICOT (CPU time per call, fastest of 5 alternating
+// rounds), then a summary line. docs/performance.md keeps the table.
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "afc/design/lyapunov.hpp"
@@ -85,17 +87,39 @@ bool slicot_riccati(bool discrete, const MatrixXd& a, const MatrixXd& g, const M
   return x.allFinite();
 }
 
-double seconds_per_call(const std::function<void()>& f) {
-  using clock = std::chrono::steady_clock;
+// CPU time of this thread: with OPENBLAS_NUM_THREADS=1 all the work of a solve runs here, and
+// time the scheduler gives to other processes on a loaded machine is not counted.
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Mean time of one call over at least `window` seconds of calls.
+double seconds_per_call(const std::function<void()>& f, double window) {
   int calls = 0;
-  const auto start = clock::now();
+  const double start = thread_seconds();
   double elapsed = 0.0;
   do {
     f();
     ++calls;
-    elapsed = std::chrono::duration<double>(clock::now() - start).count();
-  } while (elapsed < 0.05 && calls < 100000);
+    elapsed = thread_seconds() - start;
+  } while (elapsed < window && calls < 100000);
   return elapsed / calls;
+}
+
+// afc's and SLICOT's time per call, measured in alternating rounds (so that a slow phase of the
+// machine hits both) and taking each one's fastest round.
+constexpr int kRounds = 5;
+constexpr double kRoundSeconds = 0.01;
+std::pair<double, double> seconds_per_call(const std::function<void()>& ours,
+                                           const std::function<void()>& theirs) {
+  double best_ours = INFINITY, best_theirs = INFINITY;
+  for (int round = 0; round < kRounds; ++round) {
+    best_ours = std::min(best_ours, seconds_per_call(ours, kRoundSeconds));
+    best_theirs = std::min(best_theirs, seconds_per_call(theirs, kRoundSeconds));
+  }
+  return {best_ours, best_theirs};
 }
 
 MatrixXd random_matrix(int rows, int cols, std::mt19937& rng, double scale = 1.0) {
@@ -134,13 +158,14 @@ void record(const std::string& name, bool afc_ok, double afc_res, bool sl_ok, do
 
 void lyapunov_case(const std::string& name, bool discrete, const MatrixXd& a, const MatrixXd& q) {
   afc::design::LyapunovResult ours;
-  const double t_afc = seconds_per_call([&] {
-    ours = discrete ? afc::design::solve_discrete_lyapunov(a, q)
-                    : afc::design::solve_continuous_lyapunov(a, q);
-  });
   MatrixXd theirs;
   bool sl_ok = false;
-  const double t_sl = seconds_per_call([&] { sl_ok = slicot_lyapunov(discrete, a, q, theirs); });
+  const auto [t_afc, t_sl] = seconds_per_call(
+      [&] {
+        ours = discrete ? afc::design::solve_discrete_lyapunov(a, q)
+                        : afc::design::solve_continuous_lyapunov(a, q);
+      },
+      [&] { sl_ok = slicot_lyapunov(discrete, a, q, theirs); });
   auto residual = [&](const MatrixXd& x) {
     return discrete ? afc::design::discrete_lyapunov_residual(a, q, x)
                     : afc::design::continuous_lyapunov_residual(a, q, x);
@@ -153,10 +178,11 @@ void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, co
   const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
   const MatrixXd g = b * b.transpose();
   afc::design::RiccatiResult ours;
-  const double t_afc = seconds_per_call([&] { ours = afc::design::solve_care(a, b, q, r); });
   MatrixXd theirs;
   bool sl_ok = false;
-  const double t_sl = seconds_per_call([&] { sl_ok = slicot_riccati(false, a, g, q, theirs); });
+  const auto [t_afc, t_sl] =
+      seconds_per_call([&] { ours = afc::design::solve_care(a, b, q, r); },
+                       [&] { sl_ok = slicot_riccati(false, a, g, q, theirs); });
   record(name, ours.ok(), ours.ok() ? afc::design::care_residual(a, g, q, ours.x) : 0.0, sl_ok,
          sl_ok ? afc::design::care_residual(a, g, q, theirs) : 0.0, t_afc, t_sl);
 }
@@ -164,11 +190,12 @@ void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, co
 void dare_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
   const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
   afc::design::RiccatiResult ours;
-  const double t_afc = seconds_per_call([&] { ours = afc::design::solve_dare(a, b, q, r); });
   MatrixXd theirs;
   bool sl_ok = false;
-  const double t_sl =
-      seconds_per_call([&] { sl_ok = slicot_riccati(true, a, b * b.transpose(), q, theirs); });
+  const MatrixXd g = b * b.transpose();
+  const auto [t_afc, t_sl] =
+      seconds_per_call([&] { ours = afc::design::solve_dare(a, b, q, r); },
+                       [&] { sl_ok = slicot_riccati(true, a, g, q, theirs); });
   record(name, ours.ok(), ours.ok() ? afc::design::dare_residual(a, b, q, r, ours.x) : 0.0, sl_ok,
          sl_ok ? afc::design::dare_residual(a, b, q, r, theirs) : 0.0, t_afc, t_sl);
 }
@@ -263,12 +290,11 @@ void carex_case(int group, int index) {
     return;
   }
   afc::design::RiccatiResult ours;
-  const double t_afc =
-      seconds_per_call([&] { ours = afc::design::solve_care_with_g(e.a, e.g, e.q); });
   MatrixXd theirs;
   bool sl_ok = false;
-  const double t_sl =
-      seconds_per_call([&] { sl_ok = slicot_riccati(false, e.a, e.g, e.q, theirs); });
+  const auto [t_afc, t_sl] =
+      seconds_per_call([&] { ours = afc::design::solve_care_with_g(e.a, e.g, e.q); },
+                       [&] { sl_ok = slicot_riccati(false, e.a, e.g, e.q, theirs); });
   record(name, ours.ok(), ours.ok() ? afc::design::care_residual(e.a, e.g, e.q, ours.x) : 0.0,
          sl_ok, sl_ok ? afc::design::care_residual(e.a, e.g, e.q, theirs) : 0.0, t_afc, t_sl);
   if (!ours.ok())
@@ -309,11 +335,11 @@ void darex_case(int group, int index) {
   }
   const MatrixXd g = e.b * r_factor.solve(e.b.transpose());
   afc::design::RiccatiResult ours;
-  const double t_afc =
-      seconds_per_call([&] { ours = afc::design::solve_dare(e.a, e.b, e.q, e.r); });
   MatrixXd theirs;
   bool sl_ok = false;
-  const double t_sl = seconds_per_call([&] { sl_ok = slicot_riccati(true, e.a, g, e.q, theirs); });
+  const auto [t_afc, t_sl] =
+      seconds_per_call([&] { ours = afc::design::solve_dare(e.a, e.b, e.q, e.r); },
+                       [&] { sl_ok = slicot_riccati(true, e.a, g, e.q, theirs); });
   record(name, ours.ok(), ours.ok() ? afc::design::dare_residual(e.a, e.b, e.q, e.r, ours.x) : 0.0,
          sl_ok, sl_ok ? afc::design::dare_residual(e.a, e.b, e.q, e.r, theirs) : 0.0, t_afc, t_sl);
   if (!ours.ok())
@@ -329,6 +355,10 @@ void darex_case(int group, int index) {
 }  // namespace
 
 int main() {
+  const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
+  if (threads == nullptr || std::string(threads) != "1")
+    std::printf(
+        "note: set OPENBLAS_NUM_THREADS=1; the times are CPU times of the calling thread\n");
   std::printf("%-34s %12s %12s %9s\n", "problem", "afc resid", "SLICOT resid", "t afc/SL");
   std::mt19937 rng(2026);
   for (int n : {2, 5, 10, 20, 50, 100, 200}) {

@@ -6,9 +6,11 @@ add_library(afc_design STATIC
   src/gyroscope.cpp
   src/hinf_norm.cpp
   src/inverted_pendulum.cpp
+  src/lmi_gains.cpp
   src/lyapunov.cpp
   src/placement.cpp
   src/plant.cpp
+  src/quasi_triangular.cpp
   src/real_schur.cpp
   src/robots.cpp
   src/riccati.cpp

@@ -11,7 +11,7 @@ target_compile_features(afc_runtime INTERFACE cxx_std_17)
 add_library(afc_runtime_io STATIC
   io/src/atomic_file.cpp
   io/src/frozen_file.cpp
-  io/src/header_export.cpp
+  io/src/header_export.cpp io/src/fll_export.cpp
   io/src/json_field.cpp
   io/src/sha256.cpp)
 add_library(afc::runtime_io ALIAS afc_runtime_io)

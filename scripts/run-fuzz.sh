@@ -7,10 +7,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 runs=${AFC_FUZZ_RUNS:-100000}
-launcher=()
-command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DAFC_BUILD_FUZZERS=ON -DAFC_BUILD_TESTS=OFF -DAFC_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+source scripts/sanitized-build.sh
 cmake --build build-fuzz --target frozen_file_fuzz tune_config_fuzz solve_problem_fuzz
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT

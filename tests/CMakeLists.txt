@@ -29,7 +29,7 @@ afc_add_test_suite(design_tests LABEL unit
           design/hinf_norm_test.cpp design/plants_test.cpp
           design/seed004_closed_loop_test.cpp design/seed003_closed_loop_test.cpp
           design/spr_test.cpp design/seed001_closed_loop_test.cpp
-          design/seed002_closed_loop_test.cpp
+          design/seed002_closed_loop_test.cpp design/lmi_gains_test.cpp
   LIBS afc_design afc_examples)
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
@@ -45,12 +45,18 @@ endif()
 afc_add_test_suite(integration_tests LABEL integration
   SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp integration/solve_command_test.cpp
           integration/header_export_test.cpp integration/scenario_set_test.cpp
-          integration/reproduce_command_test.cpp
+          integration/reproduce_command_test.cpp integration/fll_export_test.cpp integration/crash_safe_tune_test.cpp
   LIBS afc_cli)
 target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
                            AFC_EIGEN_INCLUDE="${EIGEN3_INCLUDE_DIR}")
 add_dependencies(integration_tests afc)
+# fuzzylite (libfuzzylite-dev), the peer that the FLL export is checked against; SYSTEM so that its
+# headers do not trip afc's warnings.
+find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
+find_path(FUZZYLITE_INCLUDE_DIR fl/fuzzylite.h REQUIRED)
+target_include_directories(integration_tests SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+target_link_libraries(integration_tests PRIVATE ${FUZZYLITE_LIBRARY})
 
 # The papers' examples (afc reproduce), label `reproduction`.
 afc_add_test_suite(reproduction_tests LABEL reproduction

@@ -1,14 +1,17 @@
 #include "commands.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "afc/design/sim/simulator.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/input_error.hpp"
 #include "afc/io/json_field.hpp"
+#include "afc/tuning/progress_line.hpp"
 #include "config.hpp"
 #include "plots.hpp"
 
@@ -68,7 +71,12 @@ std::string summary_text(const TuneConfig& config, const tuning::TuningOutcome& 
   std::ostringstream out;
   out << "afc tune: " << config.name << " (" << config.path << ")\n";
   out << "optimiser: " << config.problem.search.algorithm << ", " << o.search.evaluations
-      << " evaluations, " << o.search.stop_reason << ", " << exact(o.seconds) << " s\n\n";
+      << " evaluations, " << o.search.stop_reason << ", " << exact(o.seconds) << " s\n";
+  if (o.search.replayed_evaluations > 0) {
+    out << "resumed: " << o.search.replayed_evaluations << " evaluations replayed from "
+        << kCheckpointFileName << "\n";
+  }
+  out << "\n";
   out << "parameter            start                  tuned\n";
   for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
     char line[160];
@@ -117,15 +125,37 @@ std::string format_metrics(const design::Metrics& m, double cost) {
 
 TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
                           std::ostream& log, bool plots) {
-  const TuneConfig config = load_tune_config(config_path);
+  TuneOptions options;
+  options.plots = plots;
+  return tune_to_directory(config_path, out_dir, log, options);
+}
+
+TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
+                          std::ostream& log, const TuneOptions& options) {
+  const bool plots = options.plots;
+  TuneConfig config = load_tune_config(config_path);
   // Checked before the tuning runs, not after: an output path that is an existing file.
   if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
     throw io::InputError(out_dir, "--out", "exists and is not a directory");
+  tuning::SearchOptions& search = config.problem.search;
+  search.checkpoint.path = (std::filesystem::path(out_dir) / kCheckpointFileName).string();
+  search.checkpoint.resume = options.resume;
+  search.checkpoint.source_sha256 = config.sha256;
+  search.stop_requested = options.stop_requested;
+  std::optional<tuning::ProgressLine> progress;
+  if (options.progress != nullptr) {
+    progress.emplace(*options.progress);
+    search.on_progress = [&progress](const tuning::SearchProgress& p) { progress->update(p); };
+  }
   TuneRun run;
   try {
     log << "afc tune: " << config.name << ": " << config.problem.parameters.size()
         << " parameters, up to " << config.problem.search.max_evaluations << " evaluations of "
-        << config.problem.scenario.duration << " s simulations\n";
+        << config.problem.scenario.duration << " s simulations";
+    if (std::isfinite(search.max_seconds))
+      log << ", at most " << search.max_seconds << " s";
+    log << (options.resume ? ", resuming from " + search.checkpoint.path : std::string()) << "\n";
+    log.flush();
     run.outcome = tuning::tune(config.problem);
   } catch (const std::invalid_argument& e) {
     // tune() names the field; the config is the file at fault.
@@ -155,6 +185,7 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
                   {"consequent_seed", config.problem.spec.seed},
                   {"evaluations", o.search.evaluations},
                   {"stop_reason", o.search.stop_reason},
+                  {"replayed_evaluations", o.search.replayed_evaluations},
                   {"seconds", o.seconds},
                   {"tuned_values", tuned},
                   {"nominal_metrics", metrics_to_json(o.best.metrics, o.best.nominal_cost)},
@@ -185,7 +216,8 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
     }
   }
   log << summary;
-  log << "wrote " << run.params_path << " (and trace.csv, convergence.csv, summary.txt)\n";
+  log << "wrote " << run.params_path << " (and trace.csv, convergence.csv, summary.txt; the "
+      << "evaluations are logged in " << kCheckpointFileName << ")\n";
   return run;
 }
 

@@ -1,6 +1,7 @@
 // The `afc` subcommands as functions (main.cpp only parses the command line).
 #pragma once
 
+#include <atomic>
 #include <ostream>
 #include <string>
 
@@ -19,9 +20,27 @@ struct TuneRun {
   std::string params_path;
 };
 
+/// The checkpoint log of `afc tune` in its output directory (docs/reliability.md).
+inline constexpr const char* kCheckpointFileName = "checkpoint.jsonl";
+
+struct TuneOptions {
+  bool plots = false;
+  /// Continue the search logged in DIR/checkpoint.jsonl (refused, with io::InputError naming the
+  /// log, when it was written for another config or the search diverges from it).
+  bool resume = false;
+  /// When it becomes true the search stops after the evaluation in progress, and the best so far
+  /// is written as usual (TuneRun::outcome.search.interrupted tells).
+  const std::atomic<bool>* stop_requested = nullptr;
+  /// Where to draw a progress line ('\r'-redrawn; the caller checks that it is a terminal).
+  std::ostream* progress = nullptr;
+};
+
 /// afc tune CONFIG --out DIR: validates CONFIG completely, tunes, then writes DIR/params.afc.json,
 /// DIR/trace.csv (best run), DIR/convergence.csv and DIR/summary.txt, each atomically. Nothing is
-/// written when the config is bad or the tuning fails. Throws io::InputError for bad input.
+/// written when the config is bad or the tuning fails validation; once the search starts,
+/// DIR/checkpoint.jsonl logs every evaluation. Throws io::InputError for bad input.
+TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
+                          std::ostream& log, const TuneOptions& options);
 TuneRun tune_to_directory(const std::string& config_path, const std::string& out_dir,
                           std::ostream& log, bool plots = false);
 

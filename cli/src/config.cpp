@@ -125,8 +125,12 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
   b.sample_time = c.at("sample_time").positive();
 
   const JsonField dyn = c.at("error_dynamics");
-  dyn.require_only({"pole_rate"});
+  dyn.require_only({"pole_rate", "gain_design"});
   spec.pole_rate = dyn.at("pole_rate").positive();
+  if (auto gd = dyn.find("gain_design")) {
+    spec.gain_design = gd->choice({"repeated_pole", "lmi"}) == 0 ? design::GainDesign::kRepeatedPole
+                                                                 : design::GainDesign::kLmi;
+  }
   spec.q = c.at("lyapunov_q").matrix(order, order);
 
   const JsonField m = c.at("memberships");
@@ -314,7 +318,7 @@ nlohmann::json scenario_to_json(const design::Scenario& s) {
 
 tuning::CostWeights read_cost(const JsonField& f) {
   f.require_only({"ise_weight", "effort_weight", "divergence_penalty", "max_abs_u",
-                  "max_gain_floor_fraction", "min_p_eigenvalue"});
+                  "max_gain_floor_fraction", "min_p_eigenvalue", "min_lmi_decay_rate"});
   tuning::CostWeights w;
   w.ise = f.at("ise_weight").number_at_least(0.0);
   if (auto e = f.find("effort_weight"))
@@ -325,6 +329,8 @@ tuning::CostWeights read_cost(const JsonField& f) {
     w.max_abs_u = u->positive();
   if (auto m = f.find("min_p_eigenvalue"))
     w.min_p_eigenvalue = m->number_at_least(0.0);
+  if (auto r = f.find("min_lmi_decay_rate"))
+    w.min_lmi_decay_rate = r->number_at_least(0.0);
   if (auto g = f.find("max_gain_floor_fraction")) {
     w.max_gain_floor_fraction = g->number_at_least(0.0);
     if (w.max_gain_floor_fraction > 1.0)
@@ -338,7 +344,8 @@ nlohmann::json cost_to_json(const tuning::CostWeights& w) {
                       {"effort_weight", w.effort},
                       {"divergence_penalty", w.divergence_penalty},
                       {"max_gain_floor_fraction", w.max_gain_floor_fraction},
-                      {"min_p_eigenvalue", w.min_p_eigenvalue}};
+                      {"min_p_eigenvalue", w.min_p_eigenvalue},
+                      {"min_lmi_decay_rate", w.min_lmi_decay_rate}};
   if (std::isfinite(w.max_abs_u))
     j["max_abs_u"] = w.max_abs_u;
   return j;
@@ -380,8 +387,8 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   config.scenario_json = scenario_to_json(problem.scenario);
 
   const JsonField t = root.at("tuning");
-  t.require_only(
-      {"algorithm", "max_evaluations", "seed", "initial_step", "cost", "parameters", "scenarios"});
+  t.require_only({"algorithm", "max_evaluations", "max_seconds", "seed", "initial_step", "cost",
+                  "parameters", "scenarios"});
   if (auto sc = t.find("scenarios")) {
     sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
     const auto nominal = std::static_pointer_cast<const design::InvertedPendulum>(problem.plant);
@@ -428,6 +435,8 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   if (evals < 1 || evals > 1000000)
     t.at("max_evaluations").fail("must lie in [1, 1000000]");
   problem.search.max_evaluations = static_cast<int>(evals);
+  if (auto s = t.find("max_seconds"))
+    problem.search.max_seconds = s->positive();
   if (auto s = t.find("seed")) {
     const long seed = s->integer();
     if (seed < 0)

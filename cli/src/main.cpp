@@ -1,21 +1,84 @@
 // afc: design, tune, freeze and run adaptive fuzzy(-neural) controllers.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "afc/io/atomic_file.hpp"
+#include "afc/io/fll_export.hpp"
 #include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
+#include "example_tune_command.hpp"
 #include "list_command.hpp"
 #include "reproduce_command.hpp"
 #include "solve_command.hpp"
 
 namespace {
 
-int run_tune(const std::string& config, const std::string& out, bool plots) {
-  afc::cli::tune_to_directory(config, out, std::cout, plots);
-  return afc::cli::kExitOk;
+// SIGINT and SIGTERM during `afc tune` only raise these flags (lock-free atomics are
+// async-signal-safe); the search stops after the evaluation in progress, the best so far is written
+// as usual and the exit code is 128 + the signal (130, 143). The handler is reset by its first
+// signal, so a second one ends afc at once (the checkpoint log stays valid).
+std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void request_stop(int signal) {
+  g_stop_signal.store(signal);
+  g_stop_requested.store(true);
+}
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// A seed example's tune file (format afc-tune-example): the registered target, staged search.
+int run_example_tune(const std::string& config, const std::string& out, bool resume) {
+  afc::cli::ExampleTuneOptions options;
+  options.resume = resume;
+  options.stop_requested = &g_stop_requested;
+  if (::isatty(STDERR_FILENO))
+    options.progress = &std::cerr;
+  install_stop_handlers();
+  const afc::cli::ExampleTuneRun run =
+      afc::cli::tune_example_to_directory(config, out, std::cout, options);
+  const int signal = g_stop_signal.load();
+  if (signal == 0)
+    return afc::cli::kExitOk;
+  std::cout.flush();
+  std::cerr << "afc tune: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+            << "; wrote the best so far to " << run.params_path << "; continue with --resume\n";
+  return 128 + signal;
+}
+
+int run_tune(const std::string& config, const std::string& out, bool plots, bool resume) {
+  if (afc::cli::is_example_tune_config(afc::io::read_file(config)))
+    return run_example_tune(config, out, resume);
+  afc::cli::TuneOptions options;
+  options.plots = plots;
+  options.resume = resume;
+  options.stop_requested = &g_stop_requested;
+  if (::isatty(STDERR_FILENO))
+    options.progress = &std::cerr;
+  install_stop_handlers();
+  const afc::cli::TuneRun run = afc::cli::tune_to_directory(config, out, std::cout, options);
+  const int signal = g_stop_signal.load();
+  if (signal == 0)
+    return afc::cli::kExitOk;
+  std::cout.flush();
+  std::cerr << "afc tune: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << " after "
+            << run.outcome.search.evaluations << " evaluations; wrote the best so far to "
+            << run.params_path << "; continue with --resume\n";
+  return 128 + signal;
 }
 
 int run_simulate(const std::string& params, const std::string& trace_path) {
@@ -62,16 +125,17 @@ int run_verify(const std::string& params) {
 
 int run_export(const std::string& params, const std::string& format, const std::string& out,
                const std::string& name) {
-  if (format != "cpp-header") {
+  if (format != "cpp-header" && format != "fll") {
     throw afc::io::InputError(params, "--format",
-                              "unknown format '" + format + "' (known: cpp-header)");
+                              "unknown format '" + format + "' (known: cpp-header, fll)");
   }
   const afc::io::FrozenFile frozen = afc::io::load_frozen_file(params);
   std::string header;
   try {
-    header = afc::io::export_cpp_header(frozen, name);
+    header = format == "fll" ? afc::io::export_fll(frozen, name)
+                             : afc::io::export_cpp_header(frozen, name);
   } catch (const std::invalid_argument& e) {
-    throw afc::io::InputError(params, "--name", e.what());
+    throw afc::io::InputError(params, format == "fll" ? "scheme" : "--name", e.what());
   }
   if (out.empty()) {
     std::cout << header;
@@ -92,13 +156,19 @@ int main(int argc, char** argv) {
       "tune",
       "Autotune a controller on simulated scenarios and freeze it.\n"
       "Writes OUT/params.afc.json (the frozen controller with its certificate), OUT/trace.csv\n"
-      "(the best run), OUT/convergence.csv and OUT/summary.txt.\n"
+      "(the best run), OUT/convergence.csv and OUT/summary.txt, and logs every evaluation in\n"
+      "OUT/checkpoint.jsonl. SIGINT or SIGTERM stops the search after the evaluation in progress,\n"
+      "writes the best so far and exits with 130 or 143.\n"
       "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
   tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();
   tune->add_option("--out", out, "output directory (created if missing)");
   bool plots = false;
   tune->add_flag("--plots", plots,
                  "also draw tracking.png, error.png, control.png, parameters.png (gnuplot)");
+  bool resume = false;
+  tune->add_flag("--resume", resume,
+                 "continue the run logged in OUT/checkpoint.jsonl (same config); the result is\n"
+                 "the one an uninterrupted run gives");
 
   std::string params, trace;
   CLI::App* simulate = app.add_subcommand(
@@ -141,9 +211,14 @@ int main(int argc, char** argv) {
       "              (bit-identical to loading the file), for any scheme; construct the\n"
       "              scheme's controller from it, e.g. "
       "afc::runtime::GpRobustFnnController<double>.\n"
-      "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp");
+      "  fll:        the Takagi-Sugeno rule base (Gaussian sets, constant consequents) as a\n"
+      "              fuzzylite engine, for gp_robust_fnn and mimo_regularised_fuzzy.\n"
+      "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp\n"
+      "         afc export out/params.afc.json --format fll --out controller.fll");
   exporter->add_option("params", export_params, "frozen parameter file (*.afc.json)")->required();
-  exporter->add_option("--format", export_format, "cpp-header");
+  exporter->add_option("--format", export_format,
+                       "cpp-header (the controller as C++), or fll (its Takagi-Sugeno rule base "
+                       "as a fuzzylite engine; gp_robust_fnn, mimo_regularised_fuzzy)");
   exporter->add_option("--out", export_out, "output file (default: standard output)");
   exporter->add_option("--name", export_name, "name of the generated function (a C++ identifier)");
 
@@ -177,7 +252,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*tune)
-      return run_tune(config, out, plots);
+      return run_tune(config, out, plots, resume);
     if (*simulate)
       return run_simulate(params, trace);
     if (*solve)

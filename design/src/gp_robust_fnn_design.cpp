@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "afc/design/lmi_gains.hpp"
 #include "afc/design/placement.hpp"
 #include "afc/lmi/definiteness.hpp"
 #include "afc/runtime/math/companion.hpp"
@@ -51,7 +52,8 @@ GpRobustFnnDesign design_gp_robust_fnn(const GpRobustFnnSpec& spec) {
   }
 
   // Step 1: gains from poles. Step 2: P from Lambda^T P + P Lambda = -Q.
-  p.kappa = companion_gains_repeated_pole(n, spec.pole_rate);
+  p.kappa = spec.gain_design == GainDesign::kLmi ? companion_gains_lmi(n, spec.pole_rate)
+                                                 : companion_gains_repeated_pole(n, spec.pole_rate);
   p.lyapunov_q = spec.q;
   const Eigen::MatrixXd lambda = runtime::companion_matrix(p.kappa);
   const LyapunovResult lyap = solve_continuous_lyapunov(lambda, spec.q);

@@ -19,23 +19,12 @@ InvertedPendulum::InvertedPendulum(const InvertedPendulumParams& params)
   check(params.gravity, "gravity");
 }
 
-double InvertedPendulum::denominator(double angle) const {
-  const double c = std::cos(angle);
-  const double total = params_.cart_mass + params_.pole_mass;
-  return params_.pole_mass * params_.half_length * c * c -
-         (4.0 / 3.0) * params_.half_length * total;
-}
-
 double InvertedPendulum::f(const double* x) const {
-  const double s = std::sin(x[0]), c = std::cos(x[0]);
-  const double total = params_.cart_mass + params_.pole_mass;
-  return (params_.pole_mass * params_.half_length * x[1] * x[1] * s * c -
-          total * params_.gravity * s) /
-         denominator(x[0]);
+  return drift_formula(x);
 }
 
 double InvertedPendulum::g(const double* x) const {
-  return -std::cos(x[0]) / denominator(x[0]);
+  return gain_formula(x);
 }
 
 }  // namespace afc::design

@@ -1,111 +1,68 @@
 #include "afc/design/lyapunov.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <cstddef>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "blas.hpp"
+#include "quasi_triangular.hpp"
 #include "real_schur.hpp"
 
 namespace afc::design {
 namespace {
 
-using detail::DiagonalBlock;
 using detail::RealSchurForm;
 
-// Solves the small Kronecker system M vec(Z) = vec(rhs) for a p x q block Z.
-Eigen::MatrixXd solve_block(const Eigen::MatrixXd& kron, const Eigen::MatrixXd& rhs) {
-  const Eigen::VectorXd z =
-      kron.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), rhs.size()));
-  return Eigen::Map<const Eigen::MatrixXd>(z.data(), rhs.rows(), rhs.cols());
+// Averages the two triangles of a square matrix (removes the rounding asymmetry of products
+// such as U Y U^T) in place.
+void symmetrise(Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < m.rows(); ++i)
+      m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
 }
 
-// kron(I_q, L) + kron(R^T, I_p) for L (p x p) and R (q x q): the operator Z -> L Z + Z R.
-Eigen::MatrixXd sylvester_operator(const Eigen::MatrixXd& l, const Eigen::MatrixXd& r) {
-  const Eigen::Index p = l.rows(), q = r.rows();
-  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(p * q, p * q);
-  for (Eigen::Index col = 0; col < q; ++col) {
-    k.block(col * p, col * p, p, p) += l;
-    for (Eigen::Index i = 0; i < q; ++i)
-      k.block(col * p, i * p, p, p).diagonal().array() += r(i, col);
+// C = alpha op(A) op(B) for a product known to be symmetric (such as U^T Q U): only the upper
+// triangle is computed, in block columns of width 32 (about half the flops), then mirrored.
+void symmetric_product(char transa, char transb, double alpha, const Eigen::MatrixXd& a,
+                       const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  const int n = static_cast<int>(transa == 'N' ? a.rows() : a.cols());
+  const int k = static_cast<int>(transa == 'N' ? a.cols() : a.rows());
+  const int lda = static_cast<int>(a.rows()), ldb = static_cast<int>(b.rows());
+  constexpr int kWidth = 32;
+  c.resize(n, n);
+  for (int jb = 0; jb < n; jb += kWidth) {
+    const int w = std::min(kWidth, n - jb);
+    const double* b_columns =
+        transb == 'N' ? b.data() + static_cast<std::ptrdiff_t>(jb) * ldb : b.data() + jb;
+    detail::gemm(transa, transb, jb + w, w, k, alpha, a.data(), lda, b_columns, ldb, 0.0,
+                 c.data() + static_cast<std::ptrdiff_t>(jb) * n, n);
   }
-  return k;
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i)
+      c(i, j) = c(j, i);
 }
 
-// kron(R^T, L) - I: the operator Z -> L Z R - Z.
-Eigen::MatrixXd stein_operator(const Eigen::MatrixXd& l, const Eigen::MatrixXd& r) {
-  const Eigen::Index p = l.rows(), q = r.rows();
-  Eigen::MatrixXd k(p * q, p * q);
-  for (Eigen::Index col = 0; col < q; ++col)
-    for (Eigen::Index i = 0; i < q; ++i)
-      k.block(col * p, i * p, p, p) = r(i, col) * l;
-  k -= Eigen::MatrixXd::Identity(p * q, p * q);
-  return k;
-}
-
-// T^T Y + Y T = C, T quasi-upper-triangular, C symmetric: row blocks k ascending, column blocks
-// l >= k ascending, so every term on the right is known; the lower triangle follows by symmetry.
-Eigen::MatrixXd solve_continuous_schur(const RealSchurForm& f, const Eigen::MatrixXd& c) {
-  const Eigen::MatrixXd& t = f.t;
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(t.rows(), t.cols());
-  for (std::size_t bk = 0; bk < f.blocks.size(); ++bk) {
-    const Eigen::Index sk = f.blocks[bk].start, p = f.blocks[bk].size;
-    for (std::size_t bl = bk; bl < f.blocks.size(); ++bl) {
-      const Eigen::Index sl = f.blocks[bl].start, q = f.blocks[bl].size;
-      Eigen::MatrixXd rhs = c.block(sk, sl, p, q);
-      if (sk > 0)
-        rhs.noalias() -= t.block(0, sk, sk, p).transpose() * y.block(0, sl, sk, q);
-      if (sl > 0)
-        rhs.noalias() -= y.block(sk, 0, p, sl) * t.block(0, sl, sl, q);
-      const Eigen::MatrixXd z = solve_block(
-          sylvester_operator(t.block(sk, sk, p, p).transpose(), t.block(sl, sl, q, q)), rhs);
-      y.block(sk, sl, p, q) = z;
-      if (bl != bk)
-        y.block(sl, sk, q, p) = z.transpose();
-    }
-  }
-  return y;
-}
-
-// T^T Y T - Y = C, T quasi-upper-triangular. With G_k = sum_{i<k} T_ik^T Y_i (the known part of
-// block row k of T^T Y):  (T^T Y T)_kl = G_k T_{:,l} + T_kk^T sum_{j<l} Y_kj T_jl + T_kk^T Y_kl
-// T_ll.
-Eigen::MatrixXd solve_discrete_schur(const RealSchurForm& f, const Eigen::MatrixXd& c) {
-  const Eigen::MatrixXd& t = f.t;
-  const Eigen::Index n = t.rows();
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t bk = 0; bk < f.blocks.size(); ++bk) {
-    const Eigen::Index sk = f.blocks[bk].start, p = f.blocks[bk].size;
-    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(p, n);
-    if (sk > 0)
-      g.noalias() = t.block(0, sk, sk, p).transpose() * y.topRows(sk);
-    const Eigen::MatrixXd tkk_t = t.block(sk, sk, p, p).transpose();
-    for (std::size_t bl = 0; bl < f.blocks.size(); ++bl) {
-      const Eigen::Index sl = f.blocks[bl].start, q = f.blocks[bl].size;
-      Eigen::MatrixXd rhs = c.block(sk, sl, p, q);
-      rhs.noalias() -= g.leftCols(sl + q) * t.block(0, sl, sl + q, q);
-      if (sl > 0)
-        rhs.noalias() -= tkk_t * (y.block(sk, 0, p, sl) * t.block(0, sl, sl, q));
-      y.block(sk, sl, p, q) = solve_block(stein_operator(tkk_t, t.block(sl, sl, q, q)), rhs);
-    }
-  }
-  return 0.5 * (y + y.transpose());
-}
-
-// Iterative refinement shared by the Schur-based solvers: X <- X + correction(X) while the relative
-// residual is above the threshold and keeps falling; then the final checks and the result.
+// Iterative refinement shared by the Schur-based solvers: X <- X + correction(R(X)) while the
+// relative residual is above the threshold and keeps falling; then the final checks and the
+// result. `residual_of(x, r)` fills the residual matrix r and returns the relative residual.
 template <typename Residual, typename Correction>
 LyapunovResult refined(Eigen::MatrixXd x, const Residual& residual_of, const Correction& correction,
                        const LyapunovOptions& options, LyapunovResult result) {
-  double residual = residual_of(x);
+  Eigen::MatrixXd r, candidate_r;
+  double residual = residual_of(x, r);
   for (int step = 0; step < options.refinement_steps && residual > options.refinement_threshold;
        ++step) {
-    const Eigen::MatrixXd candidate = x + correction(x);
-    const double candidate_residual = residual_of(candidate);
+    Eigen::MatrixXd candidate = x + correction(r);
+    const double candidate_residual = residual_of(candidate, candidate_r);
     if (!(candidate_residual < residual))
       break;
-    x = candidate;
+    x = std::move(candidate);
+    r.swap(candidate_r);
     residual = candidate_residual;
     result.refinement_steps = step + 1;
   }
@@ -122,6 +79,32 @@ LyapunovResult refined(Eigen::MatrixXd x, const Residual& residual_of, const Cor
 
 enum class Kind { kContinuous, kDiscrete };
 
+// min |lambda_i + lambda_j| (continuous) or min |1 - lambda_i lambda_j| (discrete) over i <= j,
+// from squared moduli (no hypot in the O(n^2) loop).
+double eigenvalue_gap(Kind kind, const std::vector<std::complex<double>>& eigenvalues) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < eigenvalues.size(); ++i) {
+    const double ri = eigenvalues[i].real(), ii = eigenvalues[i].imag();
+    for (std::size_t j = i; j < eigenvalues.size(); ++j) {
+      const double rj = eigenvalues[j].real(), ij = eigenvalues[j].imag();
+      double re = ri + rj, im = ii + ij;
+      if (kind == Kind::kDiscrete)
+        re = 1.0 - (ri * rj - ii * ij), im = -(ri * ij + ii * rj);
+      smallest = std::min(smallest, re * re + im * im);
+    }
+  }
+  if (std::isfinite(smallest) && smallest > std::numeric_limits<double>::min())
+    return std::sqrt(smallest);
+  // Overflow or underflow of the squares: the plain moduli.
+  smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < eigenvalues.size(); ++i)
+    for (std::size_t j = i; j < eigenvalues.size(); ++j)
+      smallest = std::min(smallest, kind == Kind::kContinuous
+                                        ? std::abs(eigenvalues[i] + eigenvalues[j])
+                                        : std::abs(1.0 - eigenvalues[i] * eigenvalues[j]));
+  return smallest;
+}
+
 LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                      const LyapunovOptions& options) {
   LyapunovResult result;
@@ -136,21 +119,14 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
   }
   // Unique solvability: lambda_i + lambda_j != 0 (continuous) or lambda_i lambda_j != 1 (discrete).
   result.spectral_abscissa = -std::numeric_limits<double>::infinity();
-  result.eigenvalue_gap = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < f.eigenvalues.size(); ++i) {
-    const auto& li = f.eigenvalues[i];
+  for (const auto& l : f.eigenvalues)
     result.spectral_abscissa =
-        std::max(result.spectral_abscissa, kind == Kind::kContinuous ? li.real() : std::abs(li));
-    for (std::size_t j = i; j < f.eigenvalues.size(); ++j) {
-      const auto& lj = f.eigenvalues[j];
-      result.eigenvalue_gap =
-          std::min(result.eigenvalue_gap,
-                   kind == Kind::kContinuous ? std::abs(li + lj) : std::abs(1.0 - li * lj));
-    }
-  }
+        std::max(result.spectral_abscissa, kind == Kind::kContinuous ? l.real() : std::abs(l));
+  result.eigenvalue_gap = eigenvalue_gap(kind, f.eigenvalues);
+  const double a_norm = a.norm();
   const double scale = kind == Kind::kContinuous
-                           ? std::max(a.norm(), std::numeric_limits<double>::min())
-                           : std::max(1.0, a.squaredNorm());
+                           ? std::max(a_norm, std::numeric_limits<double>::min())
+                           : std::max(1.0, a_norm * a_norm);
   if (result.eigenvalue_gap <= options.singularity_tolerance * scale) {
     result.status = SolveStatus::kSingular;
     result.reason =
@@ -162,44 +138,66 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
   }
 
   // With X = U Y U^T the equation becomes T^T Y + Y T = -U^T Q U (or T^T Y T - Y = -U^T Q U).
+  Eigen::MatrixXd work;
   auto solve_for = [&](const Eigen::MatrixXd& rhs_q) {
-    Eigen::MatrixXd c = -(f.u.transpose() * rhs_q * f.u);
-    c = 0.5 * (c + c.transpose());
-    const Eigen::MatrixXd y =
-        kind == Kind::kContinuous ? solve_continuous_schur(f, c) : solve_discrete_schur(f, c);
-    const Eigen::MatrixXd x = f.u * y * f.u.transpose();
-    return Eigen::MatrixXd(0.5 * (x + x.transpose()));
+    Eigen::MatrixXd c;
+    detail::gemm('N', 'N', 1.0, rhs_q, f.u, 0.0, work);
+    symmetric_product('T', 'N', -1.0, f.u, work, c);
+    if (kind == Kind::kContinuous)
+      detail::solve_quasi_triangular_lyapunov(f.t, c);
+    else
+      detail::solve_quasi_triangular_stein(f.t, c);
+    Eigen::MatrixXd x;
+    detail::gemm('N', 'N', 1.0, f.u, c, 0.0, work);
+    symmetric_product('N', 'T', 1.0, work, f.u, x);  // exactly symmetric
+    return x;
   };
-  auto residual_of = [&](const Eigen::MatrixXd& x) {
-    return kind == Kind::kContinuous ? continuous_lyapunov_residual(a, q, x)
-                                     : discrete_lyapunov_residual(a, q, x);
+  // The residual of a symmetric X: A^T X + X A = M + M^T with M = A^T X (continuous);
+  // A^T X A with M = X A (discrete). `r` receives its symmetric part.
+  const double q_norm = q.norm();
+  auto residual_of = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& r) {
+    double squared = 0.0;
+    r.resize(x.rows(), x.cols());
+    if (kind == Kind::kContinuous) {
+      detail::gemm('T', 'N', 1.0, a, x, 0.0, work);
+      for (Eigen::Index j = 0; j < x.cols(); ++j)
+        for (Eigen::Index i = 0; i < x.rows(); ++i) {
+          const double rij = work(i, j) + work(j, i) + q(i, j);
+          squared += rij * rij;
+          r(i, j) = rij;
+        }
+    } else {
+      detail::gemm('N', 'N', 1.0, x, a, 0.0, work);
+      r = q - x;
+      detail::gemm('T', 'N', 1.0, a, work, 1.0, r);
+      squared = r.squaredNorm();
+    }
+    symmetrise(r);
+    const double denominator = kind == Kind::kContinuous
+                                   ? 2.0 * a_norm * x.norm() + q_norm
+                                   : (a_norm * a_norm + 1.0) * x.norm() + q_norm;
+    return denominator > 0.0 ? std::sqrt(squared) / denominator : std::sqrt(squared);
   };
-  auto residual_matrix = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
-    const Eigen::MatrixXd r = kind == Kind::kContinuous
-                                  ? Eigen::MatrixXd(a.transpose() * x + x * a + q)
-                                  : Eigen::MatrixXd(a.transpose() * x * a - x + q);
-    return 0.5 * (r + r.transpose());
-  };
-
   // The error D = X* - X solves the same equation with Q replaced by the residual.
-  return refined(
-      solve_for(q), residual_of,
-      [&](const Eigen::MatrixXd& x) { return solve_for(residual_matrix(x)); }, options,
-      std::move(result));
+  return refined(solve_for(q), residual_of, solve_for, options, std::move(result));
 }
 
 }  // namespace
 
 double continuous_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                     const Eigen::MatrixXd& x) {
-  const Eigen::MatrixXd r = a.transpose() * x + x * a + q;
+  Eigen::MatrixXd r = q;
+  detail::gemm('T', 'N', 1.0, a, x, 1.0, r);
+  detail::gemm('N', 'N', 1.0, x, a, 1.0, r);
   const double scale = 2.0 * a.norm() * x.norm() + q.norm();
   return scale > 0.0 ? r.norm() / scale : r.norm();
 }
 
 double discrete_lyapunov_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                   const Eigen::MatrixXd& x) {
-  const Eigen::MatrixXd r = a.transpose() * x * a - x + q;
+  Eigen::MatrixXd xa, r = q - x;
+  detail::gemm('N', 'N', 1.0, x, a, 0.0, xa);
+  detail::gemm('T', 'N', 1.0, a, xa, 1.0, r);
   const double scale = (a.squaredNorm() + 1.0) * x.norm() + q.norm();
   return scale > 0.0 ? r.norm() / scale : r.norm();
 }
@@ -209,9 +207,16 @@ LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::
   return solve(Kind::kContinuous, a, q, options);
 }
 
+LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                       const LyapunovOptions& options) {
+  return solve(Kind::kDiscrete, a, q, options);
+}
+
 double sylvester_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                           const Eigen::MatrixXd& c, const Eigen::MatrixXd& x) {
-  const Eigen::MatrixXd r = a * x + x * b - c;
+  Eigen::MatrixXd r = -c;
+  detail::gemm('N', 'N', 1.0, a, x, 1.0, r);
+  detail::gemm('N', 'N', 1.0, x, b, 1.0, r);
   const double scale = (a.norm() + b.norm()) * x.norm() + c.norm();
   return scale > 0.0 ? r.norm() / scale : r.norm();
 }
@@ -250,37 +255,32 @@ LyapunovResult solve_sylvester(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
                     "): the Sylvester equation has no unique solution";
     return result;
   }
-  // With X = U Y V^T: S Y + Y T = U^T C V, S and T quasi-upper-triangular. Row blocks of Y are
-  // solved from the bottom up, column blocks from the left, so every coupling term is known.
+  // With X = U Y V^T: S Y + Y T = U^T C V, S and T quasi-upper-triangular. Reversing the order of
+  // the rows (J = the exchange matrix) turns it into S'^T (J Y) + (J Y) T = J U^T C V with
+  // S' = J S^T J, again quasi-upper-triangular: the form the quasi-triangular solver takes.
+  const Eigen::MatrixXd s_reversed = fa.t.transpose().reverse();
+  Eigen::MatrixXd work;
   auto solve_for = [&](const Eigen::MatrixXd& rhs_c) {
-    const Eigen::MatrixXd ct = fa.u.transpose() * rhs_c * fb.u;
-    const Eigen::MatrixXd& s_t = fa.t;
-    const Eigen::MatrixXd& t_t = fb.t;
-    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, m);
-    for (std::size_t bk = fa.blocks.size(); bk-- > 0;) {
-      const Eigen::Index sk = fa.blocks[bk].start, p = fa.blocks[bk].size, after = sk + p;
-      for (std::size_t bl = 0; bl < fb.blocks.size(); ++bl) {
-        const Eigen::Index sl = fb.blocks[bl].start, q = fb.blocks[bl].size;
-        Eigen::MatrixXd rhs = ct.block(sk, sl, p, q);
-        if (after < n)
-          rhs.noalias() -= s_t.block(sk, after, p, n - after) * y.block(after, sl, n - after, q);
-        if (sl > 0)
-          rhs.noalias() -= y.block(sk, 0, p, sl) * t_t.block(0, sl, sl, q);
-        y.block(sk, sl, p, q) =
-            solve_block(sylvester_operator(s_t.block(sk, sk, p, p), t_t.block(sl, sl, q, q)), rhs);
-      }
-    }
-    return Eigen::MatrixXd(fa.u * y * fb.u.transpose());
+    Eigen::MatrixXd y;
+    detail::gemm('N', 'N', 1.0, rhs_c, fb.u, 0.0, work);
+    detail::gemm('T', 'N', 1.0, fa.u, work, 0.0, y);
+    y = y.colwise().reverse().eval();
+    detail::solve_quasi_triangular_sylvester(s_reversed, fb.t, y);
+    y = y.colwise().reverse().eval();
+    Eigen::MatrixXd x;
+    detail::gemm('N', 'N', 1.0, fa.u, y, 0.0, work);
+    detail::gemm('N', 'T', 1.0, work, fb.u, 0.0, x);
+    return x;
   };
-  return refined(
-      solve_for(c), [&](const Eigen::MatrixXd& x) { return sylvester_residual(a, b, c, x); },
-      [&](const Eigen::MatrixXd& x) { return solve_for(c - a * x - x * b); }, options,
-      std::move(result));
-}
-
-LyapunovResult solve_discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
-                                       const LyapunovOptions& options) {
-  return solve(Kind::kDiscrete, a, q, options);
+  auto residual_of = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& r) {
+    r = c;
+    detail::gemm('N', 'N', -1.0, a, x, 1.0, r);
+    detail::gemm('N', 'N', -1.0, x, b, 1.0, r);
+    const double scale = (a.norm() + b.norm()) * x.norm() + c.norm();
+    return scale > 0.0 ? r.norm() / scale : r.norm();
+  };
+  // The error D = X* - X solves A D + D B = C - A X - X B.
+  return refined(solve_for(c), residual_of, solve_for, options, std::move(result));
 }
 
 }  // namespace afc::design

@@ -1,6 +1,7 @@
 #include "real_schur.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,26 +20,36 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   const int n = static_cast<int>(a.rows());
   f.t = a;
   f.u.resize(a.rows(), a.rows());
-  int sdim = 0, info = 0, lwork = -1;
-  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
-  double query = 0.0;
-  dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, wr.data(), wi.data(), f.u.data(), &n, &query,
-         &lwork, nullptr, &info, 1, 1);
-  lwork = std::max(1, static_cast<int>(query));
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, wr.data(), wi.data(), f.u.data(), &n,
-         work.data(), &lwork, nullptr, &info, 1, 1);
+  int sdim = 0, info = 0;
+  // Below LAPACK's blocking crossovers (dgehrd blocks from n = 128, dhseqr switches from dlahqr
+  // at n = 75) 66 n doubles cover dgees' optimal workspace, and the size query costs as much as a
+  // small factorisation; above them the query decides.
+  int lwork = 66 * n + 64;
+  if (n > 64) {
+    double query = 0.0, wr = 0.0, wi = 0.0;
+    const int ask = -1;
+    dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, &wr, &wi, f.u.data(), &n, &query, &ask,
+           nullptr, &info, 1, 1);
+    lwork = std::max(lwork, static_cast<int>(query));
+  }
+  // One allocation: real parts, imaginary parts, then the workspace.
+  std::vector<double> buffer(static_cast<std::size_t>(2 * n + lwork));
+  double* wr = buffer.data();
+  double* wi = wr + n;
+  dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, wr, wi, f.u.data(), &n, wi + n, &lwork,
+         nullptr, &info, 1, 1);
   if (info != 0)
     return f;
   // dgees returns the standardised form: 2x2 blocks with equal diagonal entries and a complex
   // pair, 1x1 blocks for real eigenvalues, and exact zeros below the blocks.
-  for (Eigen::Index i = 0; i < a.rows();) {
-    const bool pair = i + 1 < a.rows() && f.t(i + 1, i) != 0.0;
+  f.blocks.reserve(static_cast<std::size_t>(n));
+  f.eigenvalues.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n;) {
+    const bool pair = i + 1 < n && f.t(i + 1, i) != 0.0;
     f.blocks.push_back({i, pair ? 2 : 1});
-    f.eigenvalues.emplace_back(wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]);
+    f.eigenvalues.emplace_back(wr[i], wi[i]);
     if (pair)
-      f.eigenvalues.emplace_back(wr[static_cast<std::size_t>(i + 1)],
-                                 wi[static_cast<std::size_t>(i + 1)]);
+      f.eigenvalues.emplace_back(wr[i + 1], wi[i + 1]);
     i += pair ? 2 : 1;
   }
   f.ok = true;
@@ -57,9 +68,13 @@ std::string check_lyapunov_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixX
   }
   if (!a.allFinite() || !q.allFinite())
     return "A and Q must be finite (found NaN or Inf)";
-  if ((q - q.transpose()).norm() > 1e-14 * std::max(1.0, q.norm()) * static_cast<double>(n)) {
+  // ||Q - Q^T||_F from the strict upper triangle, without forming Q^T.
+  double asymmetry = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < j; ++i)
+      asymmetry += (q(i, j) - q(j, i)) * (q(i, j) - q(j, i));
+  if (std::sqrt(2.0 * asymmetry) > 1e-14 * std::max(1.0, q.norm()) * static_cast<double>(n))
     return "Q must be symmetric";
-  }
   return {};
 }
 

@@ -1,14 +1,14 @@
 #include "afc/design/riccati.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
 #include <vector>
 
+#include "blas.hpp"
 #include "real_schur.hpp"
 
 // LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
@@ -24,10 +24,26 @@ void dgges_(const char* jobvsl, const char* jobvsr, const char* sort,
             double* beta, double* vsl, const int* ldvsl, double* vsr, const int* ldvsr,
             double* work, const int* lwork, int* bwork, int* info, std::size_t, std::size_t,
             std::size_t);
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t);
+void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
+             double* rcond, double* work, int* iwork, int* info, std::size_t);
+void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
+            double* wr, double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr,
+            double* work, const int* lwork, int* info, std::size_t, std::size_t);
 }
 
 namespace afc::design {
 namespace {
+
+// Up to this order the LAPACK workspace query (which costs about as much as a small
+// factorisation) is skipped: LAPACK's blocking starts at larger orders, and 66 m + 64 doubles
+// exceed the minimum workspaces of dgees (3 m) and dgges (8 m).
+constexpr int kSkipQueryUpTo = 64;
+int small_workspace(int m) {
+  return 66 * m + 64;
+}
 
 int select_left_half_plane(const double* re, const double* /*im*/) {
   return *re < 0.0 ? 1 : 0;
@@ -91,26 +107,80 @@ RiccatiResult no_stabilising_solution(std::string reason) {
   return r;
 }
 
-// X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2].
+// X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2]
+// (LAPACK LU of Y1 with partial pivoting; X^T = Y1^{-T} Y2^T). Fails when the 1-norm condition
+// estimate of Y1 is below 1e-14.
 bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
-  const Eigen::MatrixXd y1 = basis.topRows(n), y2 = basis.bottomRows(n);
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(y1.transpose());
-  if (!lu.isInvertible() || lu.rcond() < 1e-14)
+  Eigen::MatrixXd y1 = basis.topRows(n);
+  const int order = static_cast<int>(n);
+  std::vector<int> pivots(static_cast<std::size_t>(n)), iwork(static_cast<std::size_t>(n));
+  std::vector<double> work(static_cast<std::size_t>(4 * n));
+  const double y1_norm = y1.cwiseAbs().colwise().sum().maxCoeff();
+  int info = 0;
+  dgetrf_(&order, &order, y1.data(), &order, pivots.data(), &info);
+  if (info != 0)
     return false;
-  x = symmetric_part(lu.solve(y2.transpose()).transpose());
+  double rcond = 0.0;
+  dgecon_("1", &order, y1.data(), &order, &y1_norm, &rcond, work.data(), iwork.data(), &info, 1);
+  if (info != 0 || !(rcond >= 1e-14))
+    return false;
+  Eigen::MatrixXd xt = basis.bottomRows(n).transpose();
+  dgetrs_("T", &order, &order, y1.data(), &order, pivots.data(), xt.data(), &order, &info, 1);
+  if (info != 0)
+    return false;
+  x = symmetric_part(xt.transpose());
   return x.allFinite();
 }
 
-double max_real_part(const Eigen::MatrixXd& m) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().real().maxCoeff();
+// Eigenvalues of M (LAPACK dgeev, no eigenvectors): used only when the closed-loop spectrum
+// cannot be read off the ordered Schur form (see closed_loop_abscissa in riccati.hpp).
+std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
+  const int n = static_cast<int>(m.rows()), one = 1;
+  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
+  double query = 0.0, unused = 0.0;
+  int lwork = -1, info = 0;
+  dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
+         &lwork, &info, 1, 1);
+  lwork = std::max(3 * n, static_cast<int>(query));
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one,
+         work.data(), &lwork, &info, 1, 1);
+  std::vector<std::complex<double>> values;
+  if (info != 0) {  // not converged: report NaN, which fails every stability test
+    values.assign(static_cast<std::size_t>(n), {std::numeric_limits<double>::quiet_NaN(), 0.0});
+    return values;
+  }
+  for (int i = 0; i < n; ++i)
+    values.emplace_back(wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]);
+  return values;
 }
-double spectral_radius(const Eigen::MatrixXd& m) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+
+// max f(lambda) over the eigenvalues, NaN if any is NaN (so that a failed eigenvalue computation
+// fails the stability test instead of vanishing in std::max).
+template <typename F>
+double largest(const std::vector<std::complex<double>>& values, const F& f) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const auto& l : values) {
+    const double v = f(l);
+    if (std::isnan(v))
+      return v;
+    m = std::max(m, v);
+  }
+  return m;
 }
+
+// The Newton corrections moved X by less than this (relative, Frobenius): the closed-loop
+// eigenvalues of the Schur solution still describe X, to far better than they are needed.
+constexpr double kUnmovedSolution = 1e-8;
 
 Eigen::MatrixXd care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                      const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
-  return symmetric_part(a.transpose() * x + x * a - x * g * x + q);
+  Eigen::MatrixXd r = q, gx;
+  detail::gemm('T', 'N', 1.0, a, x, 1.0, r);
+  detail::gemm('N', 'N', 1.0, x, a, 1.0, r);
+  detail::gemm('N', 'N', 1.0, g, x, 0.0, gx);
+  detail::gemm('N', 'N', -1.0, x, gx, 1.0, r);
+  return symmetric_part(r);
 }
 
 RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
@@ -130,10 +200,12 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   Eigen::MatrixXd vs(m, m);
   std::vector<int> bwork(m);
   double query = 0.0;
-  dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
-         &m, &query, &lwork, bwork.data(), &info, 1, 1);
-  lwork = static_cast<int>(query);
-  std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
+  if (m > kSkipQueryUpTo) {
+    dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(),
+           vs.data(), &m, &query, &lwork, bwork.data(), &info, 1, 1);
+  }
+  lwork = std::max(small_workspace(m), static_cast<int>(query));
+  std::vector<double> work(static_cast<std::size_t>(lwork));
   dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
          &m, work.data(), &lwork, bwork.data(), &info, 1, 1);
   if (info != 0 && info != m + 2) {
@@ -162,18 +234,23 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
         "the stable invariant subspace has a singular upper block: no stabilising solution");
   }
   x *= alpha;
+  const Eigen::MatrixXd schur_solution = x;
 
   // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
   // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N.
   double residual = care_residual(a, g, q, x);
+  Eigen::MatrixXd closed_loop, gn, v;
   for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
        ++step) {
     const Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x);
-    const LyapunovResult l = solve_continuous_lyapunov(a - g * x, rx);
+    closed_loop = a;
+    detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
+    const LyapunovResult l = solve_continuous_lyapunov(closed_loop, rx);
     if (!l.ok())
       break;
     const Eigen::MatrixXd& dn = l.x;
-    const Eigen::MatrixXd v = dn * g * dn;
+    detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
+    detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
     // f(t) = ||(1 - t) R - t^2 V||^2: minimise over t in [0, 2] on a fine grid then polish.
     const double rr = rx.squaredNorm(), rv = (rx.array() * v.array()).sum(), vv = v.squaredNorm();
     auto f = [&](double t) {
@@ -193,7 +270,19 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
     residual = candidate_residual;
     result.newton_steps = step + 1;
   }
-  result.closed_loop_abscissa = max_real_part(a - g * x);
+  // The closed-loop eigenvalues of the Schur solution are the stable Hamiltonian eigenvalues
+  // (A - G Y2 Y1^{-1} = Y1 T11 Y1^{-1}), already computed; they are recomputed from A - G X when
+  // the spectrum is near the axis or the Newton steps moved X noticeably.
+  result.closed_loop_abscissa = -std::numeric_limits<double>::infinity();
+  if (near_axis || (x - schur_solution).norm() > kUnmovedSolution * x.norm()) {
+    closed_loop = a;
+    detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
+    result.closed_loop_abscissa =
+        largest(eigenvalues(closed_loop), [](const auto& lambda) { return lambda.real(); });
+  } else {
+    for (int i = 0; i < n; ++i)
+      result.closed_loop_abscissa = std::max(result.closed_loop_abscissa, wr[i]);
+  }
   if (!(result.closed_loop_abscissa < 0.0)) {
     return no_stabilising_solution(
         near_axis ? "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
@@ -261,10 +350,13 @@ RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
 double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
                      const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
-  const Eigen::MatrixXd btx = b.transpose() * x;
-  const Eigen::MatrixXd k = (r + btx * b).ldlt().solve(btx * a);
-  const Eigen::MatrixXd atxa = a.transpose() * x * a;
-  const Eigen::MatrixXd feedback = a.transpose() * btx.transpose() * k;
+  Eigen::MatrixXd btx, btxa, xa, atxa, atxb, feedback;
+  detail::gemm('T', 'N', 1.0, b, x, 0.0, btx);
+  detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
+  const Eigen::MatrixXd k = (r + btx * b).ldlt().solve(btxa);
+  detail::gemm('N', 'N', 1.0, x, a, 0.0, xa);
+  detail::gemm('T', 'N', 1.0, a, xa, 0.0, atxa);
+  detail::gemm('T', 'N', 1.0, btxa, k, 0.0, feedback);  // A^T X B K
   const Eigen::MatrixXd res = symmetric_part(atxa - x - feedback + q);
   const double scale = q.norm() + x.norm() + atxa.norm() + feedback.norm();
   return scale > 0.0 ? res.norm() / scale : res.norm();
@@ -292,11 +384,13 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   Eigen::MatrixXd vsl(m, m), vsr(m, m);
   std::vector<int> bwork(m);
   double query = 0.0;
-  dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
-         ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, &query, &lwork,
-         bwork.data(), &info, 1, 1, 1);
-  lwork = static_cast<int>(query);
-  std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
+  if (m > kSkipQueryUpTo) {
+    dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
+           ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, &query, &lwork,
+           bwork.data(), &info, 1, 1, 1);
+  }
+  lwork = std::max(small_workspace(m), static_cast<int>(query));
+  std::vector<double> work(static_cast<std::size_t>(lwork));
   dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
          ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, work.data(), &lwork,
          bwork.data(), &info, 1, 1, 1);
@@ -320,13 +414,24 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     return no_stabilising_solution(
         "the stable deflating subspace has a singular upper block: no stabilising solution");
   }
+  const Eigen::MatrixXd schur_solution = x;
+  // The gain K = (R + B^T X B)^{-1} B^T X A of the current X.
+  auto gain_of = [&](const Eigen::MatrixXd& xx) {
+    Eigen::MatrixXd btx, btxa;
+    detail::gemm('T', 'N', 1.0, b, xx, 0.0, btx);
+    detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
+    return Eigen::MatrixXd((r + btx * b).ldlt().solve(btxa));
+  };
   // Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k.
   double residual = dare_residual(a, b, q, r, x);
+  Eigen::MatrixXd closed_loop;
   for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
        ++step) {
-    const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
+    const Eigen::MatrixXd k = gain_of(x);
+    closed_loop = a;
+    detail::gemm('N', 'N', -1.0, b, k, 1.0, closed_loop);
     const LyapunovResult s =
-        solve_discrete_lyapunov(a - b * k, symmetric_part(q + k.transpose() * r * k));
+        solve_discrete_lyapunov(closed_loop, symmetric_part(q + k.transpose() * r * k));
     if (!s.ok())
       break;
     const double candidate_residual = dare_residual(a, b, q, r, s.x);
@@ -336,8 +441,18 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     residual = candidate_residual;
     result.newton_steps = step + 1;
   }
-  const Eigen::MatrixXd k = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
-  result.closed_loop_abscissa = spectral_radius(a - b * k);
+  // As for the CARE: the stable pencil eigenvalues are those of A - B K for the Schur solution.
+  result.closed_loop_abscissa = 0.0;
+  if ((x - schur_solution).norm() > kUnmovedSolution * x.norm()) {
+    closed_loop = a;
+    detail::gemm('N', 'N', -1.0, b, gain_of(x), 1.0, closed_loop);
+    result.closed_loop_abscissa =
+        largest(eigenvalues(closed_loop), [](const auto& lambda) { return std::abs(lambda); });
+  } else {
+    for (int i = 0; i < n; ++i)
+      result.closed_loop_abscissa =
+          std::max(result.closed_loop_abscissa, std::hypot(ar[i], ai[i]) / std::abs(beta[i]));
+  }
   if (!(result.closed_loop_abscissa < 1.0)) {
     return no_stabilising_solution("the computed solution does not stabilise A - B K");
   }

@@ -1,7 +1,9 @@
 #include "afc/lmi/control_lmis.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <cmath>
 #include <stdexcept>
 
 #include "afc/lmi/definiteness.hpp"
@@ -223,6 +225,58 @@ ObserverLmiResult observer_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     return out;
   out.p = value_of(pv, out.solution);
   out.gain = out.p.ldlt().solve(value_of(y, out.solution));
+  return out;
+}
+
+StateFeedbackLmiResult min_gain_state_feedback(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                               double decay_rate) {
+  const Eigen::Index n = a.rows(), m = b.cols();
+  if (n == 0 || a.cols() != n || b.rows() != n || m == 0)
+    throw std::invalid_argument("state feedback: A must be n x n and B n x m");
+  if (!(decay_rate > 0.0) || !std::isfinite(decay_rate))
+    throw std::invalid_argument("state feedback: the decay rate must be finite and > 0");
+  Problem problem;
+  const Expression x = problem.symmetric(static_cast<int>(n), "X");
+  const Expression mv = problem.full(static_cast<int>(m), static_cast<int>(n), "M");
+  const Expression mu = problem.scalar("mu");
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  problem.require_positive(x - Expression(identity), 0.0, "X >= I");
+  const Expression bm = b * mv;
+  problem.require_negative(a * x + x * a.transpose() - bm - bm.transpose() + 2.0 * decay_rate * x,
+                           0.0, "closed-loop decay");
+  Expression mu_identity(Eigen::MatrixXd::Zero(m, m));
+  for (Eigen::Index i = 0; i < m; ++i) {
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m, 1);
+    unit(i, 0) = 1.0;
+    mu_identity += unit * mu * unit.transpose();
+  }
+  problem.require_positive(Expression::block({{mu_identity, mv}, {mv.transpose(), x}}), 0.0,
+                           "gain bound");
+  problem.minimize(mu);
+  StateFeedbackLmiResult out;
+  SolveOptions options;
+  options.accept_reduced_accuracy = true;
+  out.solution = problem.solve(options);
+  if (!out.solution.ok())
+    return out;
+  out.x = value_of(x, out.solution);
+  out.gain_bound = value_of(mu, out.solution)(0, 0);
+  // K = M X^{-1}, i.e. K^T = X^{-1} M^T (X >= I, so the solve is well conditioned).
+  out.gain = out.x.ldlt().solve(value_of(mv, out.solution).transpose()).transpose();
+  // Independent check in double arithmetic: P = X^{-1} must prove the decay rate for A - B K.
+  // At the optimum the decay condition is active (the slowest mode decays at exactly alpha), so
+  // the check allows the solver's accuracy: lambda_max of the symmetric part <= the verification
+  // tolerance (1e-7) of its scale.
+  const Eigen::MatrixXd closed = a - b * out.gain;
+  const Eigen::MatrixXd p = out.x.ldlt().solve(identity);
+  Eigen::MatrixXd lyap = closed.transpose() * p + p * closed + 2.0 * decay_rate * p;
+  lyap = 0.5 * (lyap + lyap.transpose());
+  const double scale = (closed.transpose() * p).norm() + decay_rate * p.norm();
+  const double largest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(lyap, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff();
+  out.certified = largest <= SolveOptions{}.verification_tolerance * scale;
   return out;
 }
 

@@ -250,6 +250,13 @@ Solution Problem::solve(const SolveOptions& options) const {
       out.status = SolveStatus::kInfeasible;
       out.reason = "the LMIs are infeasible (CSDP: dual infeasible)";
       return out;
+    case 3:
+      if (options.accept_reduced_accuracy) {
+        out.status = SolveStatus::kSolved;
+        out.reason = "reduced accuracy (CSDP code 3), every constraint verified";
+        break;
+      }
+      [[fallthrough]];
     default:
       out.status = SolveStatus::kNumericalTrouble;
       out.reason = "CSDP stopped with code " + std::to_string(out.solver_code) +

@@ -512,7 +512,7 @@ frozen("export_bad_name", "range", GP, lambda d: None,
        "a generated function name that is not a C++ identifier",
        command="export {input} --out {out} --name 9lives")
 frozen("export_unknown_format", "range", GP, lambda d: None,
-       "--format: unknown format 'python' (known: cpp-header)",
+       "--format: unknown format 'python' (known: cpp-header, fll)",
        "an export format afc does not have",
        command="export {input} --format python --out {out}")
 frozen("export_corrupted", "checksum", GP,

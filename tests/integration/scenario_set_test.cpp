@@ -41,6 +41,27 @@ TEST(ScenarioSet, SameResultWithOneAndTwoThreads) {
   EXPECT_EQ(one.best.nominal_cost, one.best.case_costs[0]);
 }
 
+// The LMI margin as a constraint: the error dynamics of quick_tune.yaml have a double pole at
+// -pole_rate = -1, so an LMI decay certificate exists for every rate below 1 and for none above.
+TEST(CostConstraints, LmiDecayMarginRulesOutSlowErrorDynamics) {
+  const TuneConfig config = load_tune_config(test::source_path("tests/data/quick_tune.yaml"));
+  tuning::TuningProblem problem = config.problem;
+  const std::vector<double> start = {1.0, 20.0, 10.0, 0.0, 10.0};
+  ASSERT_EQ(problem.parameters[0].name, "pole_rate");
+  const tuning::Evaluation free = tuning::evaluate(problem, start);
+  ASSERT_TRUE(free.valid);
+  problem.weights.min_lmi_decay_rate = 0.9;
+  EXPECT_EQ(tuning::evaluate(problem, start).cost, free.cost);
+  problem.weights.min_lmi_decay_rate = 1.2;
+  const tuning::Evaluation slow = tuning::evaluate(problem, start);
+  EXPECT_GE(slow.cost, 0.5 * problem.weights.divergence_penalty);
+  EXPECT_LT(slow.cost, problem.weights.divergence_penalty);  // behind feasible, ahead of diverged
+  // A faster pole meets it again.
+  std::vector<double> faster = start;
+  faster[0] = 1.5;
+  EXPECT_LT(tuning::evaluate(problem, faster).cost, 0.5 * problem.weights.divergence_penalty);
+}
+
 }  // namespace
 }  // namespace afc::cli
 

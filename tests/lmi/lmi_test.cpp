@@ -201,3 +201,32 @@ TEST(ControlLmis, HInfinityRiccatiInequalityIsFeasibleExactlyAboveTheNorm) {
 
 }  // namespace
 }  // namespace afc::lmi
+
+// The minimum-gain synthesis on a chain of integrators (the error dynamics every seed scheme
+// shapes): the closed loop must be Hurwitz with the requested decay rate, checked here with the
+// eigenvalues, independently of the LMI's own certificate.
+TEST(ControlLmis, MinimumGainStateFeedbackGuaranteesTheDecayRate) {
+  for (int n : {1, 2, 3, 4}) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i + 1 < n; ++i)
+      a(i, i + 1) = 1.0;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 1);
+    b(n - 1, 0) = 1.0;
+    for (double alpha : {0.5, 1.0}) {
+      const afc::lmi::StateFeedbackLmiResult r = afc::lmi::min_gain_state_feedback(a, b, alpha);
+      ASSERT_TRUE(r.solution.ok()) << r.solution.reason;
+      EXPECT_TRUE(r.certified);
+      const Eigen::MatrixXd closed = a - b * r.gain;
+      const double abscissa = closed.eigenvalues().real().maxCoeff();
+      EXPECT_LE(abscissa, -alpha + 1e-6) << "n = " << n << ", alpha = " << alpha;
+      EXPECT_LE(r.gain.squaredNorm(), r.gain_bound * (1.0 + 1e-6));
+    }
+  }
+  // (A, B) with an unstable mode that B cannot reach: no feedback can stabilise it.
+  const Eigen::MatrixXd a = (Eigen::MatrixXd(2, 2) << 1.0, 0.0, 0.0, -1.0).finished();
+  const Eigen::MatrixXd b = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
+  EXPECT_FALSE(afc::lmi::min_gain_state_feedback(a, b, 0.5).solution.ok());
+  EXPECT_THROW(afc::lmi::min_gain_state_feedback(a, b, 0.0), std::invalid_argument);
+  EXPECT_THROW(afc::lmi::min_gain_state_feedback(a, Eigen::MatrixXd::Zero(3, 1), 1.0),
+               std::invalid_argument);
+}

@@ -7,7 +7,7 @@
 // (which calls malloc directly) are seen. glibc supports replacing malloc this way. Under
 // AddressSanitizer the sanitizer owns malloc: the hook is compiled out and the counting tests are
 // skipped there (the plain build runs them).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(AFC_UNDER_ADDRESS_SANITIZER)
 namespace {
 std::atomic<long> g_allocations{0};
 }

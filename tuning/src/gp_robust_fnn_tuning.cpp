@@ -1,5 +1,6 @@
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,7 +8,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "afc/design/lmi_gains.hpp"
 #include "afc/design/sim/simulator.hpp"
+#include "afc/runtime/math/companion.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
 
 namespace afc::tuning {
@@ -131,6 +134,20 @@ Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& val
     const double v = (wanted - margin) / wanted;
     out.cost = std::max(out.cost, 0.5 * problem.weights.divergence_penalty * (1.0 + v / (1.0 + v)));
   }
+  const double rate = problem.weights.min_lmi_decay_rate;
+  if (rate > 0.0) {
+    // The LMI certificate of the error dynamics' decay rate (lmi/ via design/lmi_gains.hpp); a
+    // candidate without one is priced like a constraint violation, by how far its slowest pole is
+    // from the required rate so that the search has a slope back.
+    const Eigen::MatrixXd lambda = runtime::companion_matrix(out.design.params.kappa);
+    const design::DecayCertificate c = design::certify_decay_rate(lambda, rate);
+    if (!c.feasible) {
+      const double abscissa = lambda.eigenvalues().real().maxCoeff();
+      const double v = std::max(1e-6, (rate + abscissa) / rate);
+      out.cost =
+          std::max(out.cost, 0.5 * problem.weights.divergence_penalty * (1.0 + v / (1.0 + v)));
+    }
+  }
   return out;
 }
 
@@ -200,10 +217,14 @@ TuningOutcome tune(const TuningProblem& problem) {
     throw std::invalid_argument("controller: the starting configuration is invalid: " +
                                 outcome.initial.failure);
   }
+  // Every run that breaks a constraint, diverges or cannot be designed costs at least half the
+  // divergence penalty (price above), so a cost below it meets every constraint.
+  SearchOptions search = problem.search;
+  search.feasible_below = 0.5 * problem.weights.divergence_penalty;
   outcome.search = minimize_bounded(
       problem.parameters, outcome.initial_values,
-      [&](const std::vector<double>& values) { return evaluate(problem, values).cost; },
-      problem.search, 2.0 * problem.weights.divergence_penalty);
+      [&](const std::vector<double>& values) { return evaluate(problem, values).cost; }, search,
+      2.0 * problem.weights.divergence_penalty);
   // The starting point competes too: a search that finds nothing better returns it.
   outcome.best_values = outcome.search.best_cost < outcome.initial.cost ? outcome.search.best_values
                                                                         : outcome.initial_values;

@@ -23,7 +23,10 @@ TargetEvaluation evaluate_target(const TuningTarget& target, const TargetTuning&
       design::Scenario priced;
       priced.duration = out.runs[k].duration;
       priced.sample_time = out.runs[k].sample_time;
-      out.case_costs[k] = price(out.runs[k].metrics, priced, settings.weights);
+      CostWeights weights = settings.weights;
+      if (k < settings.case_max_abs_u.size())
+        weights.max_abs_u = settings.case_max_abs_u[k];
+      out.case_costs[k] = price(out.runs[k].metrics, priced, weights);
     } catch (const std::invalid_argument& e) {
       failures[k] = e.what();
     }
@@ -79,6 +82,9 @@ TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settin
     throw std::invalid_argument("tuning.scenarios.cvar_alpha: must lie in (0, 1]");
   if (settings.stages.empty())
     throw std::invalid_argument("tuning.optimiser: no search stage");
+  if (!settings.case_max_abs_u.empty() &&
+      settings.case_max_abs_u.size() != target.case_names().size())
+    throw std::invalid_argument("tuning.constraints.max_abs_u: needs one limit per case");
 
   const auto start = std::chrono::steady_clock::now();
   outcome.initial = evaluate_target(target, settings, outcome.initial_values, false);
@@ -104,7 +110,10 @@ TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settin
       best_cost = r.best_cost;
       best = r.best_values;
     }
+    const bool interrupted = r.interrupted;
     outcome.stages.push_back(std::move(r));
+    if (interrupted)  // the later stages would start from a point the user stopped short of
+      break;
   }
   outcome.best_values = best;
   outcome.best = evaluate_target(target, settings, best, false, /*record_trace=*/true);

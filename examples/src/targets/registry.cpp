@@ -8,6 +8,11 @@ namespace afc::examples {
 const std::vector<TuningExample>& tuning_examples() {
   static const std::vector<TuningExample> all = {
       // seed order; each entry is defined in examples/src/targets/seedNNN_*.cpp
+      detail::seed000_pendulum_tuning(),
+      detail::seed001_two_link_robot_tuning(),
+      detail::seed002_pendulum_tuning(),
+      detail::seed003_gyroscope_tuning(),
+      detail::seed004_two_link_robot_tuning(),
   };
   return all;
 }

@@ -21,11 +21,18 @@ struct MembershipGrid {
   double width = 0.0;
 };
 
+/// How Step 1 turns pole_rate into the error-dynamics gains kappa.
+enum class GainDesign {
+  kRepeatedPole,  ///< an n-fold pole at -pole_rate (the paper's choice)
+  kLmi,           ///< the smallest-gain LMI feedback with decay rate pole_rate (lmi_gains.hpp)
+};
+
 /// What a designer chooses. Fields of `base` that the design computes (kappa, P, Q, partitions,
 /// initial consequents) are overwritten; everything else is taken as given.
 struct GpRobustFnnSpec {
   runtime::GpRobustFnnParams base;
-  double pole_rate = 1.0;             ///< Lambda has an n-fold pole at -pole_rate (Step 1)
+  double pole_rate = 1.0;  ///< Lambda has an n-fold pole at -pole_rate (Step 1)
+  GainDesign gain_design = GainDesign::kRepeatedPole;
   Eigen::MatrixXd q;                  ///< Q > 0 of the Lyapunov equation (Step 2)
   std::vector<MembershipGrid> grids;  ///< n + 1 inputs (Step 3)
   /// theta_k(0) entries uniform in [low, high] for k = 0..n, theta_{n+1}(0) in gain range (Step 4;

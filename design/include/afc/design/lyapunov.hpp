@@ -41,9 +41,10 @@ struct LyapunovResult {
   bool ok() const { return status == SolveStatus::kOk; }
 };
 
-/// Bartels-Stewart: real Schur form A = U T U^T, then the quasi-triangular equation
-/// T^T Y + Y T = -U^T Q U solved block by block (1x1 and 2x2 diagonal blocks), X = U Y U^T,
-/// followed by iterative refinement on the residual. Cost O(n^3). Q must be symmetric; X then is.
+/// Bartels-Stewart: real Schur form A = U T U^T (LAPACK dgees), then the quasi-triangular equation
+/// T^T Y + Y T = -U^T Q U solved by a recursive blocked algorithm (BLAS level-3 couplings, 1x1 and
+/// 2x2 diagonal blocks in the kernel), X = U Y U^T, followed by iterative refinement on the
+/// residual. Cost O(n^3). Q must be symmetric; X then is, exactly.
 LyapunovResult solve_continuous_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                                          const LyapunovOptions& options = {});
 

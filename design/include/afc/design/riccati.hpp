@@ -35,7 +35,10 @@ struct RiccatiResult {
   /// CARE: ||R(X)||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||X||_F^2 ||G||_F);
   /// DARE: ||R(X)||_F / (||Q||_F + ||X||_F + ||A^T X A||_F + ||A^T X B K||_F).
   double relative_residual = 0.0;
-  /// CARE: max Re lambda(A - G X) (< 0); DARE: spectral radius of A - B K (< 1).
+  /// CARE: max Re lambda(A - G X) (< 0); DARE: spectral radius of A - B K (< 1). Read off the
+  /// stable eigenvalues of the ordered Schur form (they are the closed-loop eigenvalues of the
+  /// Schur solution); computed from A - G X (A - B K) itself when the Newton steps moved X by
+  /// more than 1e-8 relative or (CARE) the spectrum is near the imaginary axis.
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   bool ok() const { return status == RiccatiStatus::kOk; }

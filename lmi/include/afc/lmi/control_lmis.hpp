@@ -85,4 +85,21 @@ struct ObserverLmiResult {
 ObserverLmiResult observer_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
                                 double decay_rate = 0.0);
 
+struct StateFeedbackLmiResult {
+  Solution solution;
+  Eigen::MatrixXd gain;     ///< K of u = -K x: A - B K has decay rate >= alpha
+  Eigen::MatrixXd x;        ///< X = P^{-1}: (A - B K) X + X (A - B K)^T + 2 alpha X <= -I
+  double gain_bound = 0.0;  ///< mu: ||K||_2^2 <= mu (from K X K^T <= mu I and X >= I)
+  bool certified = false;   ///< A - B K rechecked with P = X^{-1} in double arithmetic (to
+                            ///< 1e-7 relative: the decay condition is active at the optimum)
+};
+
+/// Smallest-gain state feedback with a guaranteed decay rate: with X >= I and M = K X,
+///   A X + X A^T - B M - M^T B^T + 2 alpha X <= -I,   [mu I, M; M^T, X] >= 0,   min mu,
+/// so every trajectory of x' = (A - B K) x decays at least like e^{-alpha t} with the smallest
+/// gain bound the conditions allow (the Schur complement gives K X K^T <= mu I, hence
+/// ||K||^2 <= mu). Infeasible when (A, B) cannot be alpha-stabilised.
+StateFeedbackLmiResult min_gain_state_feedback(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                               double decay_rate);
+
 }  // namespace afc::lmi

@@ -60,6 +60,11 @@ struct SolveOptions {
   /// A constraint counts as satisfied when lambda_min(F(y) - margin I) >= -tolerance * max(1,
   /// ||F(y)||_F).
   double verification_tolerance = 1e-7;
+  /// CSDP's code 3 ("partial success": tolerances missed by less than a factor 1000) counts as
+  /// solved when every constraint then verifies at the returned point. Off by default; the
+  /// syntheses whose optimum is degenerate (a minimum gain bound) turn it on, since their result
+  /// is rechecked independently anyway.
+  bool accept_reduced_accuracy = false;
 };
 
 struct Solution {

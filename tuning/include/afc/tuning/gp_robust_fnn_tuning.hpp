@@ -29,6 +29,10 @@ struct CostWeights {
   /// Certificate margin: lambda_min(P) of the candidate's Lyapunov solution must be at least this
   /// (a candidate below it is priced like a constraint violation; 0 = no constraint).
   double min_p_eigenvalue = 0.0;
+  /// LMI margin: the error dynamics Lambda must have an LMI certificate (P >= I,
+  /// Lambda^T P + P Lambda + 2 alpha P <= -I, solved by CSDP and rechecked) of this decay rate
+  /// alpha (0 = no constraint).
+  double min_lmi_decay_rate = 0.0;
 };
 
 /// The quantities a tuning run may move (names used in configs):
@@ -70,6 +74,8 @@ struct TuningProblem {
   design::GpRobustFnnSpec spec;
   std::vector<TunableParameter> parameters;
   CostWeights weights;
+  /// Passed to minimize_bounded as is (budgets, checkpoint, stop flag, progress), except
+  /// feasible_below, which tune() sets to divergence_penalty / 2.
   SearchOptions search;
 };
 

@@ -54,6 +54,10 @@ class TuningTarget {
 /// best point so far (e.g. a global NLopt algorithm, then a local polish).
 struct TargetTuning {
   CostWeights weights;
+  /// Per-case max |u| limits (case order), e.g. the paper's controller's own max |u| on each case,
+  /// so that "no more input than the paper" holds case by case; empty: weights.max_abs_u in every
+  /// case. When given, it needs one entry per case.
+  std::vector<double> case_max_abs_u;
   Aggregation aggregation = Aggregation::kMean;
   double cvar_alpha = 0.25;
   int threads = 1;  ///< cases run on this many threads; the result does not depend on it

@@ -1,6 +1,8 @@
 // Cart-pole inverted pendulum of seed 000 eq. (51) (Examples 2 and 3).
 #pragma once
 
+#include <cmath>
+
 #include "afc/design/plants/plant.hpp"
 
 namespace afc::design {
@@ -27,8 +29,37 @@ class InvertedPendulum final : public SisoCompanionPlant {
   double g(const double* x) const override;
   const InvertedPendulumParams& params() const { return params_; }
 
+  /// f(x) in any scalar with sin and cos (double, or ceres::Jet for derivatives through the
+  /// simulated plant); the double virtual f() is this with T = double.
+  template <typename T>
+  T drift_formula(const T* x) const {
+    using std::cos;
+    using std::sin;
+    const T s = sin(x[0]), c = cos(x[0]);
+    const double total = params_.cart_mass + params_.pole_mass;
+    return (params_.pole_mass * params_.half_length * x[1] * x[1] * s * c -
+            total * params_.gravity * s) /
+           denominator(x[0]);
+  }
+
+  /// g(x) in any scalar with cos; the double virtual g() is this with T = double.
+  template <typename T>
+  T gain_formula(const T* x) const {
+    using std::cos;
+    return -cos(x[0]) / denominator(x[0]);
+  }
+
  private:
-  double denominator(double angle) const;
+  // m l cos^2 x_1 - (4/3) l (M + m), < 0 for every angle.
+  template <typename T>
+  T denominator(const T& angle) const {
+    using std::cos;
+    const T c = cos(angle);
+    const double total = params_.cart_mass + params_.pole_mass;
+    return params_.pole_mass * params_.half_length * c * c -
+           (4.0 / 3.0) * params_.half_length * total;
+  }
+
   InvertedPendulumParams params_;
 };
 

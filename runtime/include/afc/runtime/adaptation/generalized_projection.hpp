@@ -13,11 +13,14 @@ enum class AdaptationLaw { kGradient, kGeneralizedProjection };
 
 /// Settings of one generalized-projection block: the radius m_theta of the ball that holds the
 /// optimal parameters, and zeta in [1, 2] (zeta = 1 is exact gradient projection onto the sphere,
-/// zeta = 2 the switching-sigma-like end).
-struct ProjectionBand {
-  double radius = 1.0;
-  double zeta = 2.0;
+/// zeta = 2 the switching-sigma-like end). The scalar is double except when derivatives with
+/// respect to the band are wanted (e.g. ceres::Jet for the gradient of a simulated cost).
+template <typename BandScalar>
+struct ProjectionBandT {
+  BandScalar radius = BandScalar(1.0);
+  BandScalar zeta = BandScalar(2.0);
 };
+using ProjectionBand = ProjectionBandT<double>;
 
 /// Applies the generalized projection to the unmodified update `g` of the block `theta`, in place,
 /// and returns sigma (>= 0; 0 when the law is inactive).
@@ -32,9 +35,10 @@ struct ProjectionBand {
 /// ||theta|| > zeta m (it is unreachable in exact time); after a discrete step it can be reached,
 /// and the band formula is kept there: c > 1 then pulls the norm back (specs A.11 item 6).
 /// The returned value is sigma for the given gamma (for diagnostics only).
-template <typename Scalar, typename ThetaDerived, typename UpdateDerived>
+template <typename Scalar, typename ThetaDerived, typename UpdateDerived, typename BandScalar>
 Scalar apply_generalized_projection(const Eigen::MatrixBase<ThetaDerived>& theta,
-                                    Eigen::MatrixBase<UpdateDerived>& g, const ProjectionBand& band,
+                                    Eigen::MatrixBase<UpdateDerived>& g,
+                                    const ProjectionBandT<BandScalar>& band,
                                     const Scalar& gamma) noexcept {
   using std::sqrt;
   const Scalar norm_squared = theta.squaredNorm();

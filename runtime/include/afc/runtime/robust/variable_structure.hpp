@@ -14,10 +14,11 @@ Scalar sign(const Scalar& v) noexcept {
 }
 
 /// u_s = y_f sgn(e_delta) when boundary_layer == 0 (the paper's law), otherwise the boundary-layer
-/// version y_f sat(e_delta / boundary_layer), continuous and free of chattering.
-template <typename Scalar>
-Scalar variable_structure_term(const Scalar& e_delta, double switching_gain,
-                               double boundary_layer) noexcept {
+/// version y_f sat(e_delta / boundary_layer), continuous and free of chattering. The gains are
+/// double, or the controller's scalar when derivatives with respect to them are wanted.
+template <typename Scalar, typename Gain>
+Scalar variable_structure_term(const Scalar& e_delta, const Gain& switching_gain,
+                               const Gain& boundary_layer) noexcept {
   const Scalar gain(switching_gain);
   if (!(boundary_layer > 0.0))
     return gain * sign(e_delta);

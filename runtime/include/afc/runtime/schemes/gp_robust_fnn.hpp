@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "afc/runtime/adaptation/generalized_projection.hpp"
@@ -32,26 +33,36 @@ enum class NominalPoint {
   kFixed,
 };
 
-/// Everything the seed-000 controller needs; this is what the frozen file stores.
-/// n = order, h = rule count = prod of the partitions' set counts.
-struct GpRobustFnnParams {
+/// Everything the seed-000 controller needs; GpRobustFnnParams (Tunable = double) is what the
+/// frozen file stores. n = order, h = rule count = prod of the partitions' set counts.
+///
+/// `Tunable` is the scalar of the continuous quantities a tuner moves or derives (gamma, zeta,
+/// y_f, phi, b_min, kappa, P, Q): double everywhere, except for forward-mode derivatives of a
+/// simulated cost with respect to them, where it is the controller's scalar (e.g. ceres::Jet;
+/// see cast()). The structure (sizes, memberships, radii, initial consequents, switches) is
+/// always double.
+template <typename Tunable>
+struct GpRobustFnnParamsT {
+  using TunableVector = Eigen::Matrix<Tunable, Eigen::Dynamic, 1>;
+  using TunableMatrix = Eigen::Matrix<Tunable, Eigen::Dynamic, Eigen::Dynamic>;
+
   int order = 2;                           ///< n, the plant order
   double sample_time = 1e-4;               ///< T_s of step() [s]
   std::vector<InputPartition> partitions;  ///< n + 1 inputs: x_{0,1..n}, u_0
   GaussianForm membership_form = GaussianForm::kUnitExponent;
-  Eigen::VectorXd kappa;                ///< n error-dynamics gains (companion last row -kappa)
-  Eigen::MatrixXd lyapunov_p;           ///< n x n, Lambda^T P + P Lambda = -Q (eq. (40))
-  Eigen::MatrixXd lyapunov_q;           ///< n x n, the Q that P was solved for
+  TunableVector kappa;                  ///< n error-dynamics gains (companion last row -kappa)
+  TunableMatrix lyapunov_p;             ///< n x n, Lambda^T P + P Lambda = -Q (eq. (40))
+  TunableMatrix lyapunov_q;             ///< n x n, the Q that P was solved for
   Eigen::MatrixXd initial_consequents;  ///< h x (n + 2): [theta_0, theta_1..theta_n, theta_{n+1}]
   AdaptationLaw law = AdaptationLaw::kGeneralizedProjection;
-  double learning_rate = 10.0;       ///< gamma
-  double zeta = 2.0;                 ///< in [1, 2]
-  Eigen::VectorXd radii;             ///< n + 2 radii m_theta_k
-  bool clip_to_outer_radius = true;  ///< rescale to ||theta_k|| <= zeta m_k after a step
-  double switching_gain = 20.0;      ///< y_f
-  double boundary_layer = 0.0;       ///< 0: y_f sgn(e_delta); > 0: y_f sat(e_delta / phi)
-  double b_hat_floor = 0.05;         ///< b_min > 0 used in the division (Assumption 2)
-  bool b_hat_projection = false;     ///< also project theta_{n+1} onto w^T theta >= b_min
+  Tunable learning_rate = Tunable(10.0);   ///< gamma
+  Tunable zeta = Tunable(2.0);             ///< in [1, 2]
+  Eigen::VectorXd radii;                   ///< n + 2 radii m_theta_k
+  bool clip_to_outer_radius = true;        ///< rescale to ||theta_k|| <= zeta m_k after a step
+  Tunable switching_gain = Tunable(20.0);  ///< y_f
+  Tunable boundary_layer = Tunable(0.0);   ///< 0: y_f sgn(e_delta); > 0: y_f sat(e_delta / phi)
+  Tunable b_hat_floor = Tunable(0.05);     ///< b_min > 0 used in the division (Assumption 2)
+  bool b_hat_projection = false;           ///< also project theta_{n+1} onto w^T theta >= b_min
   NominalPoint nominal_point = NominalPoint::kAffine;
   Eigen::VectorXd fixed_x0;  ///< n, used by NominalPoint::kFixed
   double fixed_u0 = 0.0;     ///< used by NominalPoint::kFixed
@@ -63,7 +74,38 @@ struct GpRobustFnnParams {
       h *= p.centres.size();
     return h;
   }
+
+  /// The same parameters with the tunables converted to T (T(value) each): from double to a Jet
+  /// this gives zero derivatives, which the caller then seeds.
+  template <typename T>
+  GpRobustFnnParamsT<T> cast() const {
+    GpRobustFnnParamsT<T> out;
+    out.order = order;
+    out.sample_time = sample_time;
+    out.partitions = partitions;
+    out.membership_form = membership_form;
+    out.kappa = kappa.template cast<T>();
+    out.lyapunov_p = lyapunov_p.template cast<T>();
+    out.lyapunov_q = lyapunov_q.template cast<T>();
+    out.initial_consequents = initial_consequents;
+    out.law = law;
+    out.learning_rate = T(learning_rate);
+    out.zeta = T(zeta);
+    out.radii = radii;
+    out.clip_to_outer_radius = clip_to_outer_radius;
+    out.switching_gain = T(switching_gain);
+    out.boundary_layer = T(boundary_layer);
+    out.b_hat_floor = T(b_hat_floor);
+    out.b_hat_projection = b_hat_projection;
+    out.nominal_point = nominal_point;
+    out.fixed_x0 = fixed_x0;
+    out.fixed_u0 = fixed_u0;
+    out.output_limit = output_limit;
+    return out;
+  }
 };
+
+using GpRobustFnnParams = GpRobustFnnParamsT<double>;
 
 /// Seed 000's controller (eqs. (36)-(38) with the update laws (41)-(49)), discretised for a
 /// sampled implementation: at each sample the control law is evaluated with the current
@@ -77,33 +119,27 @@ struct GpRobustFnnParams {
 ///
 /// Construction validates the parameters and sizes every buffer; step() is noexcept and does not
 /// allocate. Non-finite inputs are handled as documented in faults.hpp.
+///
+/// For a floating-point Scalar the tunables are held in double (so float and double runs are what
+/// they always were); for any other Scalar (ceres::Jet) they are held in Scalar, so a controller
+/// built from GpRobustFnnParamsT<Scalar> carries derivatives with respect to them.
 template <typename Scalar>
 class GpRobustFnnController {
  public:
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Tunable = std::conditional_t<std::is_floating_point_v<Scalar>, double, Scalar>;
+  using Params = GpRobustFnnParamsT<Tunable>;
 
   /// Throws std::invalid_argument naming the offending parameter.
   explicit GpRobustFnnController(const GpRobustFnnParams& params)
-      : params_(params), basis_(params.partitions, params.membership_form) {
-    validate(params);
-    const Eigen::Index n = params.order;
-    const Eigen::Index h = static_cast<Eigen::Index>(basis_.rule_count());
-    p_last_row_ = params.lyapunov_p.row(n - 1).transpose().template cast<Scalar>();
-    kappa_ = params.kappa.template cast<Scalar>();
-    initial_theta_ = params.initial_consequents.template cast<Scalar>();
-    theta_.resize(h, n + 2);
-    theta_next_.resize(h, n + 2);
-    weights_.resize(h);
-    premise_.resize(n + 1);
-    outputs_.resize(n + 2);
-    error_.resize(n);
-    x_nominal_.resize(n);
-    x_delta_.resize(n);
-    x_previous_.resize(n);
-    sigma_.resize(n + 2);
-    reset();
-  }
+      : GpRobustFnnController(params.template cast<Tunable>(), params) {}
+
+  /// Tunables in the controller's scalar (only for a non-floating-point Scalar). Throws
+  /// std::invalid_argument naming the offending parameter.
+  template <typename S = Scalar, typename = std::enable_if_t<!std::is_floating_point_v<S>>>
+  explicit GpRobustFnnController(const GpRobustFnnParamsT<S>& params)
+      : GpRobustFnnController(params, params) {}
 
   /// Restores the initial consequents and clears the sample history.
   void reset() noexcept {
@@ -190,7 +226,7 @@ class GpRobustFnnController {
       update.noalias() = (-gamma * phi * e_delta) * weights_;
       sigma_[k] = Scalar(0);
       if (params_.law == AdaptationLaw::kGeneralizedProjection) {
-        const ProjectionBand band{params_.radii[k], params_.zeta};
+        const ProjectionBandT<Tunable> band{Tunable(params_.radii[k]), params_.zeta};
         sigma_[k] = apply_generalized_projection(theta_.col(k), update, band, gamma);
       }
       update = theta_.col(k) + dt * update;
@@ -219,7 +255,7 @@ class GpRobustFnnController {
     u[0] = step(x, reference);
   }
 
-  const GpRobustFnnParams& params() const { return params_; }
+  const Params& params() const { return params_; }
   std::uint32_t faults() const { return faults_; }
   const Matrix& consequents() const { return theta_; }
   /// Parameter blocks theta_0..theta_{n+1}.
@@ -232,8 +268,10 @@ class GpRobustFnnController {
   Scalar switching_variable() const { return e_delta_; }
   std::size_t rule_count() const { return basis_.rule_count(); }
 
-  /// Checks the invariants the control law relies on; throws std::invalid_argument.
-  static void validate(const GpRobustFnnParams& p) {
+  /// Checks the invariants the control law relies on; throws std::invalid_argument. Tunables in
+  /// a Jet are checked on their values (and must have finite derivatives).
+  template <typename T>
+  static void validate(const GpRobustFnnParamsT<T>& p) {
     auto fail = [](const std::string& field, const std::string& why) {
       throw std::invalid_argument(field + ": " + why);
     };
@@ -258,11 +296,11 @@ class GpRobustFnnController {
     }
     if (p.radii.size() != n + 2)
       fail("radii", "needs n + 2 entries");
-    if (!p.kappa.allFinite() || !p.lyapunov_p.allFinite() || !p.lyapunov_q.allFinite() ||
+    if (!all_finite(p.kappa) || !all_finite(p.lyapunov_p) || !all_finite(p.lyapunov_q) ||
         !p.initial_consequents.allFinite() || !p.radii.allFinite()) {
       fail("controller", "all matrices must be finite");
     }
-    if (!(p.learning_rate > 0.0) || !std::isfinite(p.learning_rate)) {
+    if (!(p.learning_rate > 0.0) || !is_finite(p.learning_rate)) {
       fail("learning_rate", "must be > 0");
     }
     if (!(p.zeta >= 1.0 && p.zeta <= 2.0))
@@ -276,13 +314,13 @@ class GpRobustFnnController {
              "block " + std::to_string(k) + " starts outside the ball of radius zeta * m_theta");
       }
     }
-    if (!(p.switching_gain >= 0.0) || !std::isfinite(p.switching_gain)) {
+    if (!(p.switching_gain >= 0.0) || !is_finite(p.switching_gain)) {
       fail("switching_gain", "must be >= 0");
     }
-    if (!(p.boundary_layer >= 0.0) || !std::isfinite(p.boundary_layer)) {
+    if (!(p.boundary_layer >= 0.0) || !is_finite(p.boundary_layer)) {
       fail("boundary_layer", "must be >= 0");
     }
-    if (!(p.b_hat_floor > 0.0) || !std::isfinite(p.b_hat_floor)) {
+    if (!(p.b_hat_floor > 0.0) || !is_finite(p.b_hat_floor)) {
       fail("b_hat_floor", "must be > 0 (b_hat is divided by)");
     }
     if (!(p.output_limit > 0.0))
@@ -294,10 +332,48 @@ class GpRobustFnnController {
   }
 
  private:
+  // Validates `checked` (the same parameters as `params`, possibly in double) and sizes buffers.
+  template <typename Checked>
+  GpRobustFnnController(const Params& params, const GpRobustFnnParamsT<Checked>& checked)
+      : params_(params), basis_(params.partitions, params.membership_form) {
+    validate(checked);
+    const Eigen::Index n = params.order;
+    const Eigen::Index h = static_cast<Eigen::Index>(basis_.rule_count());
+    p_last_row_ = params.lyapunov_p.row(n - 1).transpose().template cast<Scalar>();
+    kappa_ = params.kappa.template cast<Scalar>();
+    initial_theta_ = params.initial_consequents.template cast<Scalar>();
+    theta_.resize(h, n + 2);
+    theta_next_.resize(h, n + 2);
+    weights_.resize(h);
+    premise_.resize(n + 1);
+    outputs_.resize(n + 2);
+    error_.resize(n);
+    x_nominal_.resize(n);
+    x_delta_.resize(n);
+    x_previous_.resize(n);
+    sigma_.resize(n + 2);
+    reset();
+  }
+
   template <typename T>
   static bool is_finite(const T& v) {
     using std::isfinite;
     return isfinite(v);
+  }
+  // Eigen's allFinite() for double; an element loop for a Jet (finite value and derivatives).
+  template <typename Derived>
+  static bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+    if constexpr (std::is_floating_point_v<typename Derived::Scalar>) {
+      return m.allFinite();
+    } else {
+      for (Eigen::Index j = 0; j < m.cols(); ++j) {
+        for (Eigen::Index i = 0; i < m.rows(); ++i) {
+          if (!is_finite(m(i, j)))
+            return false;
+        }
+      }
+      return true;
+    }
   }
 
   Scalar hold(std::uint32_t fault) noexcept {
@@ -335,7 +411,7 @@ class GpRobustFnnController {
       theta_gain = shift * weights_ + (rho / rest) * (theta_gain - shift * weights_);
   }
 
-  GpRobustFnnParams params_;
+  Params params_;
   GridBasis<Scalar> basis_;
   Vector p_last_row_;
   Vector kappa_;

@@ -1,0 +1,48 @@
+// `afc tune` on a registered seed example (format "afc-tune-example", docs/config.md): the
+// example's target (examples/include/afc/examples/tuning_targets.hpp) starts from the paper's
+// values and is tuned on the paper's scenario and the example's scenario set.
+#pragma once
+
+#include <atomic>
+#include <ostream>
+#include <string>
+
+#include "afc/tuning/target.hpp"
+
+namespace afc::cli {
+
+struct ExampleTuneConfig {
+  std::string path;
+  std::string sha256;   ///< of the config text (provenance, checkpoint headers)
+  std::string example;  ///< a registered tuning example
+  tuning::TargetTuning settings;
+  /// `cost.max_abs_u: paper`: each case's bound is the paper's controller's own max |u| there.
+  bool max_abs_u_from_paper = false;
+};
+
+/// True when the YAML text declares `format: afc-tune-example` (cheap check for dispatch; any
+/// other problem is left to the full parser).
+bool is_example_tune_config(const std::string& text);
+
+/// Reads and validates the config; errors are io::InputError(path, field, reason).
+ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::string& path);
+
+struct ExampleTuneOptions {
+  bool resume = false;  ///< continue the stages logged in DIR/checkpoint-stageK.jsonl
+  const std::atomic<bool>* stop_requested = nullptr;
+  std::ostream* progress = nullptr;
+};
+
+struct ExampleTuneRun {
+  tuning::TargetOutcome outcome;
+  std::string params_path;
+  bool interrupted = false;
+};
+
+/// Tunes and writes DIR/params.afc.json (with the paper-vs-tuned figures in its provenance),
+/// DIR/summary.txt, DIR/trace.csv (tuned, case 0), DIR/trace_paper.csv and DIR/convergence.csv,
+/// each atomically; nothing is written when the config is bad.
+ExampleTuneRun tune_example_to_directory(const std::string& config_path, const std::string& out_dir,
+                                         std::ostream& log, const ExampleTuneOptions& options);
+
+}  // namespace afc::cli

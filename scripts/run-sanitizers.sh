@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The whole ctest suite built with clang and AddressSanitizer + UndefinedBehaviorSanitizer (leak
+# checking on) in ./build-fuzz, the same instrumented build the fuzzers use (scripts/run-fuzz.sh),
+# so the libraries are compiled once for both. Any sanitizer report fails the test it occurs in.
+#   - embed_installed_package is left out: it installs the (instrumented) libraries and links an
+#     uninstrumented program against them, which cannot work; the plain build runs it.
+#   - the soak runs 10^6 steps per scheme here (AFC_SOAK_STEPS), 10^7 in the plain build.
+#   - the allocation-counting tests skip themselves (the sanitizer owns malloc).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/sanitized-build.sh
+cmake --build build-fuzz
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export AFC_SOAK_STEPS=${AFC_SOAK_STEPS:-1000000}
+export OPENBLAS_NUM_THREADS=1
+start=$(date +%s)
+ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E '^embed_installed_package$' "$@"
+echo "sanitizers: the ctest suite under ASan + UBSan passed in $(( $(date +%s) - start )) s"
