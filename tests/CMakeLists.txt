@@ -45,7 +45,8 @@ endif()
 afc_add_test_suite(integration_tests LABEL integration
   SOURCES integration/tune_replay_test.cpp integration/bad_config_test.cpp integration/solve_command_test.cpp
           integration/header_export_test.cpp integration/scenario_set_test.cpp
-          integration/reproduce_command_test.cpp integration/fll_export_test.cpp integration/crash_safe_tune_test.cpp
+          integration/reproduce_command_test.cpp integration/fll_export_test.cpp
+          integration/example_tune_test.cpp integration/crash_safe_tune_test.cpp
   LIBS afc_cli)
 target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"

@@ -425,11 +425,11 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
     }
   }
   problem.search.algorithm = t.at("algorithm").string();
-  if (!tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
+  if (!tuning::is_tuning_algorithm(problem.search.algorithm)) {
     t.at("algorithm")
         .fail("'" + problem.search.algorithm +
               "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
-              "GN_CRS2_LM)");
+              "GN_CRS2_LM), ipopt, ipopt_fd or ceres_lm");
   }
   const long evals = t.at("max_evaluations").integer();
   if (evals < 1 || evals > 1000000)

@@ -7,14 +7,12 @@
 # this block equals its default settings. Results: docs/tuning-results.md.
 # Run:  afc tune examples/seed001_two_link_robot/tune.yaml --out out/seed001_tuned
 format: afc-tune-example
+version: 1
 example: seed001_two_link_robot
 tuning:
   optimiser:
-    stages:
-      - {algorithm: GN_CRS2_LM, max_evaluations: 300, seed: 1}
-      - {algorithm: LN_BOBYQA, max_evaluations: 120, initial_step: 0.05}
-  aggregation: mean
+    - {algorithm: GN_CRS2_LM, max_evaluations: 300, seed: 1}
+    - {algorithm: LN_BOBYQA, max_evaluations: 120, initial_step: 0.05}
+  aggregate: mean
   threads: 2
-  cost: {ise: 1.0, effort: 0.0}
-  constraints:
-    max_abs_u: paper   # the paper controller's own max |u| on each case
+  cost: {ise_weight: 1.0, effort_weight: 0.0, max_abs_u: paper}   # paper: its own max |u|, case by case

@@ -8,14 +8,12 @@
 # Results: docs/tuning-results.md.
 # Run:  afc tune examples/seed002_pendulum_alpha_sweep/tune.yaml --out out/seed002_tuned
 format: afc-tune-example
+version: 1
 example: seed002_pendulum
 tuning:
   optimiser:
-    stages:
-      - {algorithm: GN_CRS2_LM, max_evaluations: 300, seed: 1}
-      - {algorithm: LN_BOBYQA, max_evaluations: 120, initial_step: 0.05}
-  aggregation: mean
+    - {algorithm: GN_CRS2_LM, max_evaluations: 300, seed: 1}
+    - {algorithm: LN_BOBYQA, max_evaluations: 120, initial_step: 0.05}
+  aggregate: mean
   threads: 2
-  cost: {ise: 1.0, effort: 0.0}
-  constraints:
-    max_abs_u: paper   # the paper controller's own max |u| on each case
+  cost: {ise_weight: 1.0, effort_weight: 0.0, max_abs_u: paper}   # paper: its own max |u|, case by case

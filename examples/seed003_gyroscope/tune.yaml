@@ -6,7 +6,7 @@
 # x0.8, delay 0.04 s, a step of 0.5 and w = 3 sin 2t. The cost prices psi - psi_m (not theta).
 # What moves (the double and the real error pole, rho, c_hat(0), P1(0)) and the cases are defined
 # by the registered target (examples/src/targets/seed003_gyroscope.cpp); this block equals its
-# default settings. One evaluation is six 5 s runs of the 375-weight law (~3 s on 2 cores), hence
+# default settings. One evaluation is six 5 s runs of the 375-weight law (~3.7 s on 2 cores), hence
 # one local search.
 # Run:  afc tune examples/seed003_gyroscope/tune.yaml --out out/seed003_tuned
 format: afc-tune-example
@@ -14,7 +14,7 @@ version: 1
 example: seed003_gyroscope
 tuning:
   optimiser:
-    - {algorithm: LN_BOBYQA, max_evaluations: 55, initial_step: 0.2}
+    - {algorithm: LN_BOBYQA, max_evaluations: 45, initial_step: 0.2}
   aggregate: mean
   threads: 2
   cost: {ise_weight: 1.0e4, effort_weight: 1.0e-3, max_abs_u: paper}   # paper: its own max |u|, case by case

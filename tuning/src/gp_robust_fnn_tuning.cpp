@@ -12,6 +12,9 @@
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/math/companion.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
+#include "afc/tuning/cost_gradient.hpp"
+#include "afc/tuning/ipopt_search.hpp"
+#include "afc/tuning/least_squares_search.hpp"
 
 namespace afc::tuning {
 
@@ -178,6 +181,104 @@ double aggregate_costs(const std::vector<double>& costs, Aggregation aggregation
   return 0.0;
 }
 
+bool is_tuning_algorithm(const std::string& name) {
+  return is_derivative_free_algorithm(name) || name == "ipopt" || name == "ipopt_fd" ||
+         name == "ceres_lm";
+}
+
+namespace {
+
+// Ipopt on the simulated cost. "ipopt": the exact pathwise gradient (forward-mode AD through the
+// runtime controller and the plant, cost_gradient.hpp) wherever the run is smooth; where it is
+// priced by a penalty instead (no pathwise derivative), central differences of the cost in
+// physical coordinates with a step 1e-6 relative. "ipopt_fd": Ipopt's own finite differences.
+SearchResult search_with_ipopt(const TuningProblem& problem, const std::vector<double>& initial,
+                               const CostFunction& cost, bool exact_gradient) {
+  IpoptOptions options;
+  options.max_evaluations = problem.search.max_evaluations;
+  GradientFunction gradient;
+  if (exact_gradient) {
+    gradient = [&](const std::vector<double>& values) {
+      const CostGradient g = simulated_cost_gradient(problem, values);
+      if (g.smooth)
+        return g.gradient;
+      std::vector<double> fd(values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const TunableParameter& p = problem.parameters[i];
+        const double h = 1e-6 * std::max(std::abs(values[i]), 1e-3 * (p.upper - p.lower));
+        std::vector<double> up = values, down = values;
+        up[i] = std::min(p.upper, values[i] + h);
+        down[i] = std::max(p.lower, values[i] - h);
+        fd[i] = (cost(up) - cost(down)) / (up[i] - down[i]);
+      }
+      return fd;
+    };
+  }
+  return minimize_ipopt(problem.parameters, initial, cost, gradient, options);
+}
+
+// Levenberg-Marquardt (Ceres) on the nominal run's residual series: r_k = sqrt(2 w_ise dt) e_k at
+// the trace's samples (every 10th controller sample, dt their spacing), plus sqrt(2 w_effort dt /
+// T) u_k when effort is weighted, so that (1/2)|r|^2 approximates the cost's ise and effort terms.
+// A candidate priced by a penalty (invalid, diverged, constraint broken) gets a flat residual with
+// (1/2)|r|^2 equal to its cost, so that LM is pushed back towards feasible ones.
+SearchResult search_with_levenberg_marquardt(const TuningProblem& problem,
+                                             const std::vector<double>& initial) {
+  if (!problem.variations.empty()) {
+    throw std::invalid_argument(
+        "tuning.algorithm: ceres_lm fits the nominal case's error series; it does not price "
+        "tuning.scenarios (use an NLopt algorithm or ipopt)");
+  }
+  const Evaluation start = evaluate(problem, initial, /*record_trace=*/true);
+  const std::size_t rows = start.trace.rows.size();
+  const std::size_t outputs = problem.plant->input_dimension();
+  const bool effort = problem.weights.effort > 0.0;
+  const std::size_t length = rows * (effort ? 2 : 1) * outputs;
+  if (rows < 2)
+    throw std::invalid_argument("tuning.algorithm: ceres_lm needs a trace of at least 2 samples");
+  const ResidualFunction residuals = [&problem, rows, length,
+                                      effort](const std::vector<double>& values) {
+    const Evaluation e = evaluate(problem, values, /*record_trace=*/true);
+    std::vector<double> r(length, 0.0);
+    const bool priced_by_penalty = !e.valid || e.metrics.diverged ||
+                                   e.cost >= 0.5 * problem.weights.divergence_penalty ||
+                                   e.trace.rows.size() != rows;
+    if (priced_by_penalty) {
+      std::fill(r.begin(), r.end(), std::sqrt(2.0 * e.cost / static_cast<double>(length)));
+      return r;
+    }
+    const auto& columns = e.trace.columns;
+    const double dt = e.trace.rows[1][0] - e.trace.rows[0][0];
+    std::vector<std::size_t> error_columns, input_columns;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (columns[c].rfind("e", 0) == 0)
+        error_columns.push_back(c);
+      if (columns[c].rfind("u", 0) == 0)
+        input_columns.push_back(c);
+    }
+    const double we = std::sqrt(2.0 * problem.weights.ise * dt);
+    const double wu = std::sqrt(2.0 * problem.weights.effort * dt / problem.scenario.duration);
+    std::size_t at = 0;
+    for (const auto& row : e.trace.rows) {
+      for (std::size_t c : error_columns)
+        r[at++] = we * row[c];
+      if (effort) {
+        for (std::size_t c : input_columns)
+          r[at++] = wu * row[c];
+      }
+    }
+    return r;
+  };
+  LeastSquaresOptions options;
+  options.max_evaluations = problem.search.max_evaluations;
+  SearchResult result = minimize_least_squares(problem.parameters, initial, residuals, options);
+  // Rank the result by the tuner's own cost, like every other back end.
+  result.best_cost = evaluate(problem, result.best_values).cost;
+  return result;
+}
+
+}  // namespace
+
 TuningOutcome tune(const TuningProblem& problem) {
   if (!problem.plant)
     throw std::invalid_argument("plant: missing");
@@ -221,10 +322,18 @@ TuningOutcome tune(const TuningProblem& problem) {
   // divergence penalty (price above), so a cost below it meets every constraint.
   SearchOptions search = problem.search;
   search.feasible_below = 0.5 * problem.weights.divergence_penalty;
-  outcome.search = minimize_bounded(
-      problem.parameters, outcome.initial_values,
-      [&](const std::vector<double>& values) { return evaluate(problem, values).cost; }, search,
-      2.0 * problem.weights.divergence_penalty);
+  const CostFunction cost = [&](const std::vector<double>& values) {
+    return evaluate(problem, values).cost;
+  };
+  if (search.algorithm == "ipopt" || search.algorithm == "ipopt_fd") {
+    outcome.search =
+        search_with_ipopt(problem, outcome.initial_values, cost, search.algorithm == "ipopt");
+  } else if (search.algorithm == "ceres_lm") {
+    outcome.search = search_with_levenberg_marquardt(problem, outcome.initial_values);
+  } else {
+    outcome.search = minimize_bounded(problem.parameters, outcome.initial_values, cost, search,
+                                      2.0 * problem.weights.divergence_penalty);
+  }
   // The starting point competes too: a search that finds nothing better returns it.
   outcome.best_values = outcome.search.best_cost < outcome.initial.cost ? outcome.search.best_values
                                                                         : outcome.initial_values;

@@ -243,7 +243,7 @@ tuning::TargetTuning seed003_settings() {
   t.threads = 2;
   tuning::SearchOptions local;
   local.algorithm = "LN_BOBYQA";
-  local.max_evaluations = 55;
+  local.max_evaluations = 45;
   local.initial_step = 0.2;
   t.stages = {local};
   return t;

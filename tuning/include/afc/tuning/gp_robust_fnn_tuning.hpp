@@ -112,6 +112,13 @@ struct TuningOutcome {
   double seconds = 0.0;
 };
 
+/// The algorithms tune() runs: every derivative-free NLopt one (minimize_bounded, with the
+/// checkpoint log, --resume and signal handling), "ipopt" (exact AD gradients of the simulated
+/// cost, cost_gradient.hpp; central differences where the run is priced by a penalty),
+/// "ipopt_fd" (Ipopt with finite differences) and "ceres_lm" (Levenberg-Marquardt on the nominal
+/// run's error series). The last three do not write a checkpoint log.
+bool is_tuning_algorithm(const std::string& name);
+
 /// Validates the problem (throws std::invalid_argument "FIELD: reason"), then searches.
 TuningOutcome tune(const TuningProblem& problem);
 
