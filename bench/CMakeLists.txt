@@ -40,3 +40,8 @@ afc_set_warnings(closed_loop_bench)
 add_executable(tuning_vs_paper tuning_vs_paper.cpp)
 target_link_libraries(tuning_vs_paper PRIVATE afc_examples)
 afc_set_warnings(tuning_vs_paper)
+
+# Evaluations per second of the tuning engine and the speed-up from 1 to 2 threads.
+add_executable(tuning_throughput tuning_throughput.cpp)
+target_link_libraries(tuning_throughput PRIVATE afc_examples)
+afc_set_warnings(tuning_throughput)

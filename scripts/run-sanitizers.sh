@@ -6,6 +6,10 @@
 #     uninstrumented program against them, which cannot work; the plain build runs it.
 #   - the soak runs 10^6 steps per scheme here (AFC_SOAK_STEPS), 10^7 in the plain build.
 #   - the allocation-counting tests skip themselves (the sanitizer owns malloc).
+#   - the heaviest simulation sweeps are left out (they run in the plain build; here each would
+#     take minutes for code paths the other tests already cover): every corner of each tuning
+#     target's box, the seed-003 target with its 375-weight fuzzy-neural part, the long seed-003
+#     boundedness run, and the seed-000 generic-versus-tuner cost comparison.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/sanitized-build.sh
@@ -15,5 +19,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export AFC_SOAK_STEPS=${AFC_SOAK_STEPS:-1000000}
 export OPENBLAS_NUM_THREADS=1
 start=$(date +%s)
-ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E '^embed_installed_package$' "$@"
+heavy='EveryCornerOfTheBox|seed003_gyroscope|SeedTargets003\.PaperValues|FuzzyNeuralPartStaysBounded'
+heavy+='|GenericCostEqualsTheSeed000TunersCost'
+ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E "^embed_installed_package\$|$heavy" "$@"
 echo "sanitizers: the ctest suite under ASan + UBSan passed in $(( $(date +%s) - start )) s"
