@@ -45,3 +45,14 @@ afc_set_warnings(tuning_vs_paper)
 add_executable(tuning_throughput tuning_throughput.cpp)
 target_link_libraries(tuning_throughput PRIVATE afc_examples)
 afc_set_warnings(tuning_throughput)
+
+# One derivative() of a plant written as equations (muparser bytecode) against the built-in model.
+add_executable(equation_plant_bench equation_plant_bench.cpp)
+target_link_libraries(equation_plant_bench PRIVATE afc_design benchmark::benchmark_main)
+afc_set_warnings(equation_plant_bench)
+
+# The floor any controller meets on seed 004's case 0 under |tau| <= u_M (open-loop optimal
+# control by single shooting; docs/tuning-results.md).
+add_executable(input_bound_floor input_bound_floor.cpp)
+target_link_libraries(input_bound_floor PRIVATE afc_design ${NLOPT_LIBRARIES})
+afc_set_warnings(input_bound_floor)

@@ -1,6 +1,8 @@
 # afc::design — offline engineering: matrix-equation solvers, plants, simulator, metrics.
 add_library(afc_design STATIC
   src/coupled_pendulums.cpp
+  src/dare_doubling.cpp
+  src/equation_plant.cpp
   src/flexible_joint.cpp
   src/gp_robust_fnn_design.cpp
   src/gyroscope.cpp
@@ -19,4 +21,6 @@ add_library(afc_design STATIC
 add_library(afc::design ALIAS afc_design)
 target_include_directories(afc_design PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(afc_design PUBLIC afc_runtime afc_runtime_io afc_lmi PRIVATE LAPACK::LAPACK)
+target_include_directories(afc_design SYSTEM PRIVATE ${MUPARSER_INCLUDE_DIRS})
+target_link_libraries(afc_design PRIVATE ${MUPARSER_LINK_LIBRARIES})
 afc_set_warnings(afc_design)

@@ -2,8 +2,9 @@
 # The whole ctest suite built with clang and AddressSanitizer + UndefinedBehaviorSanitizer (leak
 # checking on) in ./build-fuzz, the same instrumented build the fuzzers use (scripts/run-fuzz.sh),
 # so the libraries are compiled once for both. Any sanitizer report fails the test it occurs in.
-#   - embed_installed_package is left out: it installs the (instrumented) libraries and links an
-#     uninstrumented program against them, which cannot work; the plain build runs it.
+#   - embed_installed_package and custom_plant_installed are left out: they install the
+#     (instrumented) libraries and link an uninstrumented program against them, which cannot work;
+#     the plain build runs them.
 #   - the soak runs 10^6 steps per scheme here (AFC_SOAK_STEPS), 10^7 in the plain build.
 #   - the allocation-counting tests skip themselves (the sanitizer owns malloc).
 #   - the heaviest simulation sweeps are left out (they run in the plain build; here each would
@@ -21,5 +22,6 @@ export OPENBLAS_NUM_THREADS=1
 start=$(date +%s)
 heavy='EveryCornerOfTheBox|seed003_gyroscope|SeedTargets003\.PaperValues|FuzzyNeuralPartStaysBounded'
 heavy+='|GenericCostEqualsTheSeed000TunersCost'
-ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E "^embed_installed_package\$|$heavy" "$@"
+installed='^embed_installed_package$|^custom_plant_installed$'
+ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E "$installed|$heavy" "$@"
 echo "sanitizers: the ctest suite under ASan + UBSan passed in $(( $(date +%s) - start )) s"

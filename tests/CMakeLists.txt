@@ -30,6 +30,8 @@ afc_add_test_suite(design_tests LABEL unit
           design/seed004_closed_loop_test.cpp design/seed003_closed_loop_test.cpp
           design/spr_test.cpp design/seed001_closed_loop_test.cpp
           design/seed002_closed_loop_test.cpp design/lmi_gains_test.cpp
+          design/equation_plant_test.cpp runtime/allocation_counter.cpp
+          design/sim_metrics_test.cpp
   LIBS afc_design afc_examples)
 
 afc_add_test_suite(lmi_tests LABEL unit SOURCES lmi/lmi_test.cpp LIBS afc_lmi afc_design)
@@ -47,6 +49,10 @@ afc_add_test_suite(integration_tests LABEL integration
           integration/header_export_test.cpp integration/scenario_set_test.cpp
           integration/reproduce_command_test.cpp integration/fll_export_test.cpp
           integration/example_tune_test.cpp integration/crash_safe_tune_test.cpp
+          integration/report_test.cpp
+          integration/equation_plant_config_test.cpp integration/csv_export_test.cpp
+          integration/design_command_test.cpp integration/cli_help_test.cpp
+          integration/config_location_test.cpp
   LIBS afc_cli)
 target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
@@ -96,4 +102,10 @@ add_test(NAME embed_installed_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_installed_package.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(embed_installed_package PROPERTIES LABELS integration TIMEOUT 300
+                     ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")
+# A user's own plant tuned through the installed C++ tuning API (examples/custom_plant).
+add_test(NAME custom_plant_installed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/custom_plant_installed.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(custom_plant_installed PROPERTIES LABELS integration TIMEOUT 300
                      ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")

@@ -14,6 +14,7 @@
 #include "afc/tuning/progress_line.hpp"
 #include "config.hpp"
 #include "plots.hpp"
+#include "report_figures.hpp"
 
 #ifndef AFC_VERSION
 #define AFC_VERSION "unknown"
@@ -101,6 +102,44 @@ std::string summary_text(const TuneConfig& config, const tuning::TuningOutcome& 
   return out.str();
 }
 
+// Rows "quantity, value..." of the metrics a reader compares between runs.
+void add_metric_rows(ReportTable& table, const std::vector<const design::Metrics*>& runs,
+                     const std::vector<double>& costs) {
+  auto row = [&](const std::string& name, auto value) {
+    std::vector<std::string> cells{name};
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      cells.push_back(value(i));
+    table.rows.push_back(cells);
+  };
+  row("cost", [&](std::size_t i) { return exact(costs[i]); });
+  row("ISE", [&](std::size_t i) { return exact(runs[i]->ise); });
+  row("IAE", [&](std::size_t i) { return exact(runs[i]->iae); });
+  row("max |e| after the transient",
+      [&](std::size_t i) { return exact(runs[i]->max_error_after_transient); });
+  row("max |u|", [&](std::size_t i) { return exact(runs[i]->max_abs_u); });
+  row("control energy", [&](std::size_t i) { return exact(runs[i]->control_energy); });
+  row("simulated time [s]", [&](std::size_t i) { return exact(runs[i]->simulated_time); });
+  row("diverged", [&](std::size_t i) { return std::string(runs[i]->diverged ? "yes" : "no"); });
+  row("saturated samples",
+      [&](std::size_t i) { return std::to_string(runs[i]->saturated_samples); });
+}
+
+ReportTable tune_table(const TuneConfig& config, const tuning::TuningOutcome& o) {
+  ReportTable table;
+  table.header = {"quantity", "start", "tuned"};
+  for (std::size_t i = 0; i < config.problem.parameters.size(); ++i) {
+    table.rows.push_back({"parameter " + config.problem.parameters[i].name,
+                          exact(o.initial_values[i]), exact(o.best_values[i])});
+  }
+  if (!config.problem.variations.empty())
+    table.rows.push_back({"aggregate cost over the cases", exact(o.initial.cost),
+                          exact(o.best.cost)});
+  add_metric_rows(table, {&o.initial.metrics, &o.best.metrics},
+                  {o.initial.nominal_cost, o.best.nominal_cost});
+  table.rows.push_back({"evaluations", "", std::to_string(o.search.evaluations)});
+  return table;
+}
+
 }  // namespace
 
 std::string format_metrics(const design::Metrics& m, double cost) {
@@ -161,8 +200,9 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
     // tune() names the field; the config is the file at fault.
     const std::string what = e.what();
     const auto colon = what.find(": ");
-    throw io::InputError(config_path, what.substr(0, colon),
-                         colon == std::string::npos ? what : what.substr(colon + 2));
+    throw config.locations.locate(
+        io::InputError(config_path, what.substr(0, colon),
+                       colon == std::string::npos ? what : what.substr(colon + 2)));
   }
   const tuning::TuningOutcome& o = run.outcome;
   if (!o.best.valid)
@@ -205,14 +245,20 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   const std::string summary = summary_text(config, o);
   io::write_file_atomically((std::filesystem::path(out_dir) / "summary.txt").string(), summary);
   io::save_frozen_file(run.params_path, f);
-  if (plots) {
-    std::vector<double> bounds;
-    const runtime::GpRobustFnnParams& c = o.best.design.params;
-    for (Eigen::Index k = 0; k < c.radii.size(); ++k)
-      bounds.push_back(c.zeta * c.radii[k]);
-    for (const auto& path : write_plots((std::filesystem::path(out_dir) / "trace.csv").string(),
-                                        out_dir, o.best.trace.columns, bounds, config.name)) {
-      log << "wrote " << path << "\n";
+  if (plots || options.report) {
+    RunFigures figures;
+    figures.title = config.name;
+    figures.trace_csv = (std::filesystem::path(out_dir) / "trace.csv").string();
+    figures.columns = o.best.trace.columns;
+    figures.convergence_csv = (std::filesystem::path(out_dir) / "convergence.csv").string();
+    add_frozen_bounds(f, figures);
+    figures.control_bounds.push_back({config.problem.weights.max_abs_u, "max|u| constraint"});
+    if (options.report) {
+      write_run_report(out_dir, "afc tune: " + config.name, figures, tune_table(config, o),
+                       summary, log);
+    } else {
+      for (const Figure& figure : draw_run_figures(figures, out_dir, {FigureFormat::kPng}))
+        log << "wrote " << figure.paths.front() << "\n";
     }
   }
   log << summary;
@@ -249,6 +295,31 @@ Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   replay.result = design::simulate(*plant, controller, s, options);
   replay.cost = tuning::price(replay.result.metrics, s, weights);
   return replay;
+}
+
+std::string write_replay_report(const std::string& params_path, const Replay& replay,
+                                const std::string& out_dir, std::ostream& log) {
+  if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
+    throw io::InputError(out_dir, "--report", "exists and is not a directory");
+  std::filesystem::create_directories(out_dir);
+  RunFigures figures;
+  figures.title = std::filesystem::path(params_path).filename().string();
+  figures.trace_csv = (std::filesystem::path(out_dir) / "trace.csv").string();
+  figures.columns = replay.result.trace.columns;
+  io::write_file_atomically(figures.trace_csv, replay.result.trace.to_csv());
+  add_frozen_bounds(replay.frozen, figures);
+  // The frozen file's scenario carries the cost, and with it the max |u| constraint if any.
+  const nlohmann::json& cost = replay.frozen.scenario.at("cost");
+  if (cost.contains("max_abs_u") && cost.at("max_abs_u").is_number())
+    figures.control_bounds.push_back({cost.at("max_abs_u").get<double>(), "max|u| constraint"});
+  ReportTable table;
+  table.header = {"quantity", "replay"};
+  table.rows.push_back({"frozen file", params_path});
+  table.rows.push_back({"scheme", replay.frozen.scheme});
+  add_metric_rows(table, {&replay.result.metrics}, {replay.cost});
+  const std::string details = "afc simulate: " + params_path + "\n" +
+                              format_metrics(replay.result.metrics, replay.cost);
+  return write_run_report(out_dir, "afc simulate: " + params_path, figures, table, details, log);
 }
 
 }  // namespace afc::cli

@@ -24,7 +24,9 @@ struct TuneRun {
 inline constexpr const char* kCheckpointFileName = "checkpoint.jsonl";
 
 struct TuneOptions {
-  bool plots = false;
+  bool plots = false;  ///< also draw the figures (PNG) into DIR
+  /// Also draw the figures as SVG and PNG and write DIR/report.html (cli/src/report.hpp).
+  bool report = false;
   /// Continue the search logged in DIR/checkpoint.jsonl (refused, with io::InputError naming the
   /// log, when it was written for another config or the search diverges from it).
   bool resume = false;
@@ -53,6 +55,11 @@ struct Replay {
 /// afc simulate PARAMS: loads and verifies the frozen file and replays its controller on the
 /// scenario it carries, with the runtime code that would be embedded.
 Replay replay_frozen_file(const std::string& params_path, bool record_trace);
+
+/// afc simulate PARAMS --report DIR: writes DIR/trace.csv (the replay), its figures (SVG and
+/// PNG) and DIR/report.html with the replay's metrics. Returns the page's path.
+std::string write_replay_report(const std::string& params_path, const Replay& replay,
+                                const std::string& out_dir, std::ostream& log);
 
 /// The metrics block printed by both tune and simulate (17 significant digits, so that two runs
 /// can be compared exactly as text).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "afc/design/plants/equation_plant.hpp"
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/sha256.hpp"
@@ -17,15 +18,35 @@ using io::JsonField;
 
 design::Signal read_signal(const JsonField& f) {
   f.require_only({"shape", "amplitude", "angular_frequency", "phase", "offset", "seed", "hold",
-                  "terms", "rate"});
+                  "terms", "rate", "order", "steps"});
   design::Signal s;
   static const design::Signal::Shape kShapes[] = {
-      design::Signal::Shape::kConstant,   design::Signal::Shape::kSine,
-      design::Signal::Shape::kSquare,     design::Signal::Shape::kUniform,
-      design::Signal::Shape::kGaussian,   design::Signal::Shape::kSum,
-      design::Signal::Shape::kExponential};
-  s.shape = kShapes[f.at("shape").choice(
-      {"constant", "sine", "square", "uniform", "gaussian", "sum", "exponential"})];
+      design::Signal::Shape::kConstant,    design::Signal::Shape::kSine,
+      design::Signal::Shape::kSquare,      design::Signal::Shape::kUniform,
+      design::Signal::Shape::kGaussian,    design::Signal::Shape::kSum,
+      design::Signal::Shape::kExponential, design::Signal::Shape::kReferenceModel};
+  s.shape = kShapes[f.at("shape").choice({"constant", "sine", "square", "uniform", "gaussian",
+                                          "sum", "exponential", "reference_model"})];
+  // reference_model: a staircase command [[time, value], ...] through (w / (s + w))^order.
+  if (s.shape == design::Signal::Shape::kReferenceModel) {
+    if (auto v = f.find("order")) {
+      const long order = v->integer();
+      if (order < 1 || order > 8)
+        v->fail("must lie in [1, 8]");
+      s.model_order = static_cast<int>(order);
+    }
+    const JsonField steps = f.at("steps");
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const JsonField step = steps.element(i);
+      if (step.size() != 2)
+        step.fail("a step is [time, value]");
+      s.steps.emplace_back(step.element(0).number(), step.element(1).number());
+      if (i > 0 && s.steps[i].first < s.steps[i - 1].first)
+        step.element(0).fail("step times must be non-decreasing");
+    }
+  } else if (f.has("order") || f.has("steps")) {
+    f.at(f.has("order") ? "order" : "steps").fail("only a signal of shape reference_model has it");
+  }
   if (auto v = f.find("rate")) {
     if (s.shape != design::Signal::Shape::kExponential)
       v->fail("only a signal of shape exponential has a rate");
@@ -60,8 +81,8 @@ design::Signal read_signal(const JsonField& f) {
 }
 
 nlohmann::json signal_to_json(const design::Signal& s) {
-  static const char* kNames[] = {"constant", "sine", "square",     "uniform",
-                                 "gaussian", "sum",  "exponential"};
+  static const char* kNames[] = {"constant", "sine", "square",      "uniform",
+                                 "gaussian", "sum",  "exponential", "reference_model"};
   nlohmann::json j = {{"shape", kNames[static_cast<int>(s.shape)]},
                       {"amplitude", s.amplitude},
                       {"angular_frequency", s.angular_frequency},
@@ -73,6 +94,12 @@ nlohmann::json signal_to_json(const design::Signal& s) {
   }
   if (s.shape == design::Signal::Shape::kExponential)
     j["rate"] = s.rate;
+  if (s.shape == design::Signal::Shape::kReferenceModel) {
+    j["order"] = s.model_order;
+    j["steps"] = nlohmann::json::array();
+    for (const auto& [time, value] : s.steps)
+      j["steps"].push_back({time, value});
+  }
   if (s.shape == design::Signal::Shape::kSum) {
     j["terms"] = nlohmann::json::array();
     for (const auto& term : s.terms)
@@ -238,8 +265,126 @@ tuning::TunableParameter read_tunable(const JsonField& f) {
 
 }  // namespace
 
+namespace {
+
+// plant: {type: equations} (docs/config.md). One output: order, f and g as strings; several:
+// relative_degrees, inputs, f as a list and g as a list of rows.
+std::shared_ptr<const design::Plant> read_equation_plant(const JsonField& plant) {
+  plant.require_only(
+      {"type", "order", "relative_degrees", "inputs", "states", "constants", "f", "g"});
+  design::EquationPlantSpec spec;
+  if (!plant.has("relative_degrees")) {
+    if (plant.has("inputs"))
+      plant.at("inputs").fail("only with relative_degrees (a plant with several outputs)");
+    const long order = plant.at("order").integer();
+    if (order < 1 || order > 64)
+      plant.at("order").fail("must lie in [1, 64]");
+    spec.relative_degrees = {static_cast<int>(order)};
+    spec.drift = {plant.at("f").string()};
+    spec.input_gain = {plant.at("g").string()};
+  } else {
+    if (plant.has("order"))
+      plant.at("order").fail("give either order (one output) or relative_degrees");
+    const JsonField degrees = plant.at("relative_degrees");
+    for (std::size_t i = 0; i < degrees.size(); ++i) {
+      const long r = degrees.element(i).integer();
+      if (r < 1 || r > 64)
+        degrees.element(i).fail("must lie in [1, 64]");
+      spec.relative_degrees.push_back(static_cast<int>(r));
+    }
+    const long inputs = plant.at("inputs").integer();
+    if (inputs < 1 || inputs > 64)
+      plant.at("inputs").fail("must lie in [1, 64]");
+    spec.inputs = static_cast<int>(inputs);
+    const JsonField f = plant.at("f"), g = plant.at("g");
+    if (f.size() != degrees.size())
+      f.fail("expected " + std::to_string(degrees.size()) + " expressions (one per output)");
+    if (g.size() != degrees.size())
+      g.fail("expected " + std::to_string(degrees.size()) + " rows (one per output)");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      spec.drift.push_back(f.element(i).string());
+      if (g.element(i).size() != static_cast<std::size_t>(inputs))
+        g.element(i).fail("expected " + std::to_string(inputs) + " expressions (one per input)");
+      for (long j = 0; j < inputs; ++j)
+        spec.input_gain.push_back(g.element(i).element(static_cast<std::size_t>(j)).string());
+    }
+  }
+  if (auto states = plant.find("states")) {
+    for (std::size_t k = 0; k < states->size(); ++k)
+      spec.state_names.push_back(states->element(k).string());
+  }
+  if (auto constants = plant.find("constants")) {
+    if (!constants->json().is_object())
+      constants->fail("expected a mapping of names to numbers");
+    for (auto it = constants->json().begin(); it != constants->json().end(); ++it)
+      spec.constants.emplace_back(it.key(), constants->at(it.key()).number());
+  }
+  try {
+    return std::make_shared<design::EquationPlant>(std::move(spec));
+  } catch (const std::invalid_argument& e) {
+    // The plant names the field below plant (e.g. "f", "g[0][1]", "constants.m").
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    throw io::InputError(plant.file(), plant.path() + "." + what.substr(0, colon),
+                         colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+}
+
+// An expression that is NaN or infinite where the run starts would make every run diverge at once;
+// say which one instead.
+void check_equations_at_start(const design::EquationPlant& plant, const design::Scenario& s,
+                              const JsonField& field) {
+  std::vector<double> f(static_cast<std::size_t>(plant.output_count())),
+      g(f.size() * static_cast<std::size_t>(plant.input_dimension()));
+  plant.drift(0.0, s.initial_state.data(), f.data());
+  plant.input_gain(0.0, s.initial_state.data(), g.data());
+  const int m = plant.input_dimension();
+  for (int i = 0; i < plant.output_count(); ++i) {
+    for (int j = -1; j < m; ++j) {
+      const double v =
+          j < 0 ? f[static_cast<std::size_t>(i)] : g[static_cast<std::size_t>(i * m + j)];
+      if (std::isfinite(v))
+        continue;
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", v);
+      throw io::InputError(
+          field.file(),
+          field.path() + "." + (j < 0 ? plant.drift_field(i) : plant.input_gain_field(i, j)),
+          std::string("evaluates to ") + value +
+              " at the initial state (t = 0, x = scenario.initial_state)");
+    }
+  }
+}
+
+nlohmann::json equation_plant_to_json(const design::EquationPlant& plant) {
+  const design::EquationPlantSpec& spec = plant.spec();
+  nlohmann::json j = {{"type", "equations"}, {"states", spec.state_names}};
+  if (plant.output_count() == 1 && plant.input_dimension() == 1) {
+    j["order"] = plant.state_dimension();
+    j["f"] = spec.drift[0];
+    j["g"] = spec.input_gain[0];
+  } else {
+    const auto m = static_cast<std::size_t>(plant.input_dimension());
+    j["relative_degrees"] = spec.relative_degrees;
+    j["inputs"] = m;
+    j["f"] = spec.drift;
+    j["g"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < spec.drift.size(); ++i) {
+      j["g"].push_back(std::vector<std::string>(spec.input_gain.begin() + i * m,
+                                                spec.input_gain.begin() + (i + 1) * m));
+    }
+  }
+  j["constants"] = nlohmann::json::object();
+  for (const auto& [name, value] : spec.constants)
+    j["constants"][name] = value;
+  return j;
+}
+
+}  // namespace
+
 std::shared_ptr<const design::Plant> read_plant(const JsonField& plant) {
-  plant.at("type").choice({"inverted_pendulum"});
+  if (plant.at("type").choice({"inverted_pendulum", "equations"}) == 1)
+    return read_equation_plant(plant);
   plant.require_only({"type", "cart_mass", "pole_mass", "half_length", "gravity"});
   design::InvertedPendulumParams p;
   p.cart_mass = plant.at("cart_mass").positive();
@@ -251,7 +396,10 @@ std::shared_ptr<const design::Plant> read_plant(const JsonField& plant) {
 }
 
 nlohmann::json plant_to_json(const JsonField& plant) {
-  const auto model = std::static_pointer_cast<const design::InvertedPendulum>(read_plant(plant));
+  const auto read = read_plant(plant);
+  if (const auto* equations = dynamic_cast<const design::EquationPlant*>(read.get()))
+    return equation_plant_to_json(*equations);
+  const auto model = std::static_pointer_cast<const design::InvertedPendulum>(read);
   const auto& p = model->params();
   return {{"type", "inverted_pendulum"},
           {"cart_mass", p.cart_mass},
@@ -355,11 +503,21 @@ TuneConfig load_tune_config(const std::string& path) {
   return parse_tune_config(io::read_file(path), path);
 }
 
-TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
+namespace {
+
+// An error of the controller's design, "FIELD: reason" with FIELD relative to the controller
+// section, as the config's "controller.FIELD: reason".
+io::InputError controller_error(const std::string& path, const std::string& what) {
+  const auto colon = what.find(": ");
+  const std::string field = colon == std::string::npos ? std::string() : what.substr(0, colon);
+  if (field.empty() || field.find(' ') != std::string::npos)
+    return io::InputError(path, "controller", what);
+  return io::InputError(path, "controller." + field, what.substr(colon + 2));
+}
+
+TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path) {
   TuneConfig config;
   config.path = path;
-  config.sha256 = io::sha256_hex(text);
-  const nlohmann::json tree = parse_yaml_as_json(text, path);
   const JsonField root(tree, path);
   if (!tree.is_object())
     root.fail("expected a mapping at the top level");
@@ -373,6 +531,10 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   tuning::TuningProblem& problem = config.problem;
   problem.plant = read_plant(root.at("plant"));
   config.plant_json = plant_to_json(root.at("plant"));
+  if (const auto* c = dynamic_cast<const design::CompanionPlant*>(problem.plant.get());
+      c && (c->output_count() != 1 || c->input_dimension() != 1)) {
+    root.at("plant").fail("gp_robust_fnn controls a plant with one input and one output");
+  }
   const int order = problem.plant->state_dimension();
   problem.scenario = read_scenario(root.at("scenario"));
   problem.spec = read_controller(root.at("controller"), order);
@@ -384,6 +546,8 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
     const std::string section = field == "sample_time" ? "controller." : "scenario.";
     throw io::InputError(path, section + field, why.substr(colon + 2));
   }
+  if (const auto* equations = dynamic_cast<const design::EquationPlant*>(problem.plant.get()))
+    check_equations_at_start(*equations, problem.scenario, root.at("plant"));
   config.scenario_json = scenario_to_json(problem.scenario);
 
   const JsonField t = root.at("tuning");
@@ -391,8 +555,10 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
                   "parameters", "scenarios"});
   if (auto sc = t.find("scenarios")) {
     sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
-    const auto nominal = std::static_pointer_cast<const design::InvertedPendulum>(problem.plant);
+    const auto nominal = std::dynamic_pointer_cast<const design::InvertedPendulum>(problem.plant);
     if (auto scales = sc->find("mass_scales")) {
+      if (!nominal)
+        scales->fail("only for plant type inverted_pendulum (it scales the cart and pole masses)");
       for (std::size_t i = 0; i < scales->size(); ++i) {
         const double scale = scales->element(i).positive();
         design::InvertedPendulumParams p = nominal->params();
@@ -431,6 +597,13 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
               "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
               "GN_CRS2_LM), ipopt, ipopt_fd or ceres_lm");
   }
+  if (problem.search.algorithm == "ipopt" &&
+      !dynamic_cast<const design::InvertedPendulum*>(problem.plant.get())) {
+    t.at("algorithm")
+        .fail(
+            "ipopt differentiates through the plant, which only plant type inverted_pendulum "
+            "supports; use ipopt_fd, ceres_lm or an NLopt algorithm");
+  }
   const long evals = t.at("max_evaluations").integer();
   if (evals < 1 || evals > 1000000)
     t.at("max_evaluations").fail("must lie in [1, 1000000]");
@@ -468,8 +641,19 @@ TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   try {
     design::design_gp_robust_fnn(problem.spec);
   } catch (const std::exception& e) {
-    throw io::InputError(path, "controller", e.what());
+    // The design names fields of the controller section ("lyapunov_q: reason").
+    throw controller_error(path, e.what());
   }
+  return config;
+}
+
+}  // namespace
+
+TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
+  const YamlDocument document = parse_yaml_document(text, path);
+  TuneConfig config = document.read_located([&] { return read_tune_config(document.tree, path); });
+  config.sha256 = io::sha256_hex(text);
+  config.locations = document.locations;
   return config;
 }
 

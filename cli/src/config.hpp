@@ -10,6 +10,7 @@
 #include "afc/design/sim/scenario.hpp"
 #include "afc/io/json_field.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
+#include "yaml_json.hpp"
 
 namespace afc::cli {
 
@@ -20,9 +21,11 @@ struct TuneConfig {
   tuning::TuningProblem problem;
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
+  YamlLocations locations;       ///< where each field is written (for later errors about it)
 };
 
-/// Reads and validates the whole config; every error is io::InputError(path, field, reason).
+/// Reads and validates the whole config; every error is io::InputError(path, field, reason) with
+/// the line and column of the field (or of the mapping a missing field belongs to).
 TuneConfig load_tune_config(const std::string& path);
 /// The same from the config's text (`path` names it in messages); the fuzz target's entry.
 TuneConfig parse_tune_config(const std::string& text, const std::string& path);

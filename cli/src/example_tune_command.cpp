@@ -13,6 +13,7 @@
 #include "afc/io/sha256.hpp"
 #include "afc/tuning/progress_line.hpp"
 #include "config.hpp"
+#include "report_figures.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -79,6 +80,28 @@ std::string case_table(const tuning::TuningTarget& target, const tuning::TargetO
   return out.str();
 }
 
+ReportTable example_table(const tuning::TuningTarget& target,
+                          const std::vector<tuning::TunableParameter>& parameters,
+                          const tuning::TargetOutcome& o) {
+  ReportTable table;
+  table.header = {"quantity", "paper", "tuned"};
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    table.rows.push_back(
+        {"parameter " + parameters[i].name, exact(o.initial_values[i]), exact(o.best_values[i])});
+  }
+  const std::vector<std::string> names = target.case_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    table.rows.push_back(
+        {"cost, case " + names[k], exact(o.initial.case_costs[k]), exact(o.best.case_costs[k])});
+    table.rows.push_back({"max |u|, case " + names[k],
+                          exact(o.initial.runs[k].metrics.max_abs_u),
+                          exact(o.best.runs[k].metrics.max_abs_u)});
+  }
+  table.rows.push_back({"aggregate cost", exact(o.initial.cost), exact(o.best.cost)});
+  table.rows.push_back({"evaluations", "", std::to_string(o.evaluations)});
+  return table;
+}
+
 }  // namespace
 
 bool is_example_tune_config(const std::string& text) {
@@ -93,11 +116,11 @@ bool is_example_tune_config(const std::string& text) {
   return false;
 }
 
-ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::string& path) {
+namespace {
+
+ExampleTuneConfig read_example_tune_config(const nlohmann::json& tree, const std::string& path) {
   ExampleTuneConfig config;
   config.path = path;
-  config.sha256 = io::sha256_hex(text);
-  const nlohmann::json tree = parse_yaml_as_json(text, path);
   const JsonField root(tree, path);
   if (!tree.is_object())
     root.fail("expected a mapping at the top level");
@@ -155,6 +178,17 @@ ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::
   return config;
 }
 
+}  // namespace
+
+ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::string& path) {
+  const YamlDocument document = parse_yaml_document(text, path);
+  ExampleTuneConfig config =
+      document.read_located([&] { return read_example_tune_config(document.tree, path); });
+  config.sha256 = io::sha256_hex(text);
+  config.locations = document.locations;
+  return config;
+}
+
 ExampleTuneRun tune_example_to_directory(const std::string& config_path, const std::string& out_dir,
                                          std::ostream& log, const ExampleTuneOptions& options) {
   const std::string text = io::read_file(config_path);
@@ -174,7 +208,8 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
     const tuning::TargetEvaluation paper =
         tuning::evaluate_target(*target, free, target->initial_values(), false);
     if (!paper.valid)
-      throw io::InputError(config_path, "example", "the paper's values fail: " + paper.failure);
+      throw config.locations.locate(
+          io::InputError(config_path, "example", "the paper's values fail: " + paper.failure));
     settings.case_max_abs_u.clear();
     for (const tuning::CaseRun& r : paper.runs)
       settings.case_max_abs_u.push_back(r.metrics.max_abs_u);
@@ -205,7 +240,7 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
   try {
     run.outcome = tuning::tune_target(*target, settings);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(config_path, "tuning", e.what());
+    throw config.locations.locate(io::InputError(config_path, "tuning", e.what()));
   }
   const tuning::TargetOutcome& o = run.outcome;
   for (const tuning::SearchResult& r : o.stages)
@@ -288,6 +323,31 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
   io::write_file_atomically((dir / "convergence.csv").string(), convergence.str());
   io::write_file_atomically((dir / "summary.txt").string(), summary.str());
   log << summary.str();
+  if (options.plots || options.report) {
+    // The tuned run (case 0) against the paper's values on the same case.
+    RunFigures figures;
+    figures.title = config.example;
+    figures.trace_csv = (dir / "trace.csv").string();
+    figures.columns = o.best.runs[0].trace.columns;
+    figures.run_label = "tuned";
+    figures.comparison_csv = (dir / "trace_paper.csv").string();
+    figures.comparison_columns = paper_trace.runs[0].trace.columns;
+    figures.comparison_label = "paper";
+    figures.convergence_csv = (dir / "convergence.csv").string();
+    add_frozen_bounds(frozen, figures);
+    const double case0_bound =
+        settings.case_max_abs_u.empty() ? settings.weights.max_abs_u : settings.case_max_abs_u[0];
+    figures.control_bounds.push_back(
+        {case0_bound, config.max_abs_u_from_paper ? "max|u| constraint (paper's max|u|)"
+                                                  : "max|u| constraint"});
+    if (options.report) {
+      write_run_report(out_dir, "afc tune: " + config.example, figures,
+                       example_table(*target, parameters, o), summary.str(), log);
+    } else {
+      for (const Figure& figure : draw_run_figures(figures, out_dir, {FigureFormat::kPng}))
+        log << "wrote " << figure.paths.front() << "\n";
+    }
+  }
   return run;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "afc/tuning/target.hpp"
+#include "yaml_json.hpp"
 
 namespace afc::cli {
 
@@ -18,17 +19,21 @@ struct ExampleTuneConfig {
   tuning::TargetTuning settings;
   /// `cost.max_abs_u: paper`: each case's bound is the paper's controller's own max |u| there.
   bool max_abs_u_from_paper = false;
+  YamlLocations locations;  ///< where each field is written (for later errors about it)
 };
 
 /// True when the YAML text declares `format: afc-tune-example` (cheap check for dispatch; any
 /// other problem is left to the full parser).
 bool is_example_tune_config(const std::string& text);
 
-/// Reads and validates the config; errors are io::InputError(path, field, reason).
+/// Reads and validates the config; errors are io::InputError(path, field, reason) with the line
+/// and column of the field.
 ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::string& path);
 
 struct ExampleTuneOptions {
   bool resume = false;  ///< continue the stages logged in DIR/checkpoint-stageK.jsonl
+  bool plots = false;   ///< also draw the figures (PNG), the tuned run against the paper's
+  bool report = false;  ///< also draw them as SVG and PNG and write DIR/report.html
   const std::atomic<bool>* stop_requested = nullptr;
   std::ostream* progress = nullptr;
 };

@@ -1,10 +1,12 @@
 #include "list_command.hpp"
 
-#include <nlopt.h>
-
+#include <cstdio>
+#include <memory>
 #include <sstream>
 
-#include "afc/tuning/bounded_search.hpp"
+#include "afc/examples/tuning_targets.hpp"
+#include "afc/tuning/algorithms.hpp"
+#include "afc/tuning/gp_robust_fnn_tuning.hpp"
 #include "reproduce_command.hpp"
 
 namespace afc::cli {
@@ -24,29 +26,51 @@ std::string list_everything() {
     << "  mimo_regularised_fuzzy  seed 004: MIMO regularised inverse, delta term, tanh bound "
        "(MimoRegularisedFuzzyParams)\n"
     << "  baselines (C++ only): FeedbackLinearisation (known model), PdController (PD / "
-       "computed torque)\n\n"
+       "computed torque)\n"
+    << "  parameters: afc-tune configs tune gp_robust_fnn (tuning.parameters[].name):\n   ";
+  for (const std::string& name : tuning::tunable_names())
+    s << " " << name;
+  s << "\n  the seed examples' parameters are listed with each example below\n\n"
     << "plants:\n"
     << "  in afc tune configs: inverted_pendulum (cart_mass, pole_mass, half_length, gravity)\n"
     << "  in the design library and the reproductions: InvertedPendulum, PlanarArm (seeds 001, "
        "004), UniformRodArm (002),\n"
     << "    FixedSpringPendulums (002), MovingSpringPendulums (001), FlexibleJointRobot / "
        "FlexibleJointCompanion (001),\n"
-    << "    Gyroscope / GyroscopeSurrogate (003), ParameterDriftLoop (000)\n\n"
-    << "optimisers (tuning.algorithm, NLopt, derivative-free):\n ";
-  int column = 1;
-  for (int i = 0; i < NLOPT_NUM_ALGORITHMS; ++i) {
-    const char* name = nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(i));
-    if (name == nullptr || !tuning::is_derivative_free_algorithm(name))
-      continue;
-    const std::string item = std::string(" ") + name;
-    if (column + item.size() > 96) {
-      s << "\n ";
-      column = 1;
-    }
-    s << item;
-    column += static_cast<int>(item.size());
+    << "    Gyroscope / GyroscopeSurrogate (003), ParameterDriftLoop (000)\n";
+  s << "\noptimisers (tuning.algorithm; the stages of afc-tune-example files take the NLopt "
+       "ones):\n"
+    << "  parameters: max_evaluations (required), max_seconds, seed, initial_step (NLopt);\n"
+    << "  stages of afc-tune-example files also relative_tolerance\n"
+    << "  NLopt, derivative-free (checkpointed, --resume):\n";
+  for (const tuning::TuningAlgorithm& a : tuning::derivative_free_algorithms()) {
+    char row[200];
+    std::snprintf(row, sizeof row, "    %-24s %s\n", a.name.c_str(), a.description.c_str());
+    s << row;
   }
-  s << "\n\nreproductions (afc reproduce CONFIG; examples/*/reproduce.yaml):\n"
+  s << "  gradient-based (afc-tune configs only; no checkpoint log):\n";
+  for (const tuning::TuningAlgorithm& a : tuning::gradient_tuning_algorithms()) {
+    char row[200];
+    std::snprintf(row, sizeof row, "    %-24s %s\n", a.name.c_str(), a.description.c_str());
+    s << row;
+  }
+  s << "\nseed tuning examples (afc tune / afc design examples/*/tune.yaml, format "
+       "afc-tune-example):\n";
+  for (const examples::TuningExample& example : examples::tuning_examples()) {
+    const std::unique_ptr<tuning::TuningTarget> target = example.make_target();
+    s << "  " << example.name << "  (scheme " << target->scheme() << ")\n      " << example.paper
+      << ": " << example.summary << "\n      parameters (paper's value in [min, max]):";
+    const std::vector<tuning::TunableParameter> parameters = target->parameters();
+    const std::vector<double> start = target->initial_values();
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      char item[160];
+      std::snprintf(item, sizeof item, "%s %s %g in [%g, %g]", i ? "," : "",
+                    parameters[i].name.c_str(), start[i], parameters[i].lower, parameters[i].upper);
+      s << (i % 3 == 0 ? "\n        " : "") << item;
+    }
+    s << "\n";
+  }
+  s << "\nreproductions (afc reproduce CONFIG; examples/*/reproduce.yaml):\n"
     << list_reproductions();
   return s.str();
 }

@@ -1,4 +1,5 @@
-// afc list: what this afc knows — schemes, plants, optimisers, reproductions.
+// afc list: what this afc knows — schemes, plants, optimisers (with their parameters), the seed
+// tuning examples and the reproductions.
 #pragma once
 
 #include <string>

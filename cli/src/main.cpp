@@ -12,6 +12,8 @@
 #include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
 #include "commands.hpp"
+#include "csv_export.hpp"
+#include "design_command.hpp"
 #include "example_tune_command.hpp"
 #include "list_command.hpp"
 #include "reproduce_command.hpp"
@@ -42,9 +44,12 @@ void install_stop_handlers() {
 }
 
 // A seed example's tune file (format afc-tune-example): the registered target, staged search.
-int run_example_tune(const std::string& config, const std::string& out, bool resume) {
+int run_example_tune(const std::string& config, const std::string& out, bool plots, bool report,
+                     bool resume) {
   afc::cli::ExampleTuneOptions options;
   options.resume = resume;
+  options.plots = plots;
+  options.report = report;
   options.stop_requested = &g_stop_requested;
   if (::isatty(STDERR_FILENO))
     options.progress = &std::cerr;
@@ -60,11 +65,13 @@ int run_example_tune(const std::string& config, const std::string& out, bool res
   return 128 + signal;
 }
 
-int run_tune(const std::string& config, const std::string& out, bool plots, bool resume) {
+int run_tune(const std::string& config, const std::string& out, bool plots, bool report,
+             bool resume) {
   if (afc::cli::is_example_tune_config(afc::io::read_file(config)))
-    return run_example_tune(config, out, resume);
+    return run_example_tune(config, out, plots, report, resume);
   afc::cli::TuneOptions options;
   options.plots = plots;
+  options.report = report;
   options.resume = resume;
   options.stop_requested = &g_stop_requested;
   if (::isatty(STDERR_FILENO))
@@ -81,8 +88,10 @@ int run_tune(const std::string& config, const std::string& out, bool plots, bool
   return 128 + signal;
 }
 
-int run_simulate(const std::string& params, const std::string& trace_path) {
-  const afc::cli::Replay replay = afc::cli::replay_frozen_file(params, !trace_path.empty());
+int run_simulate(const std::string& params, const std::string& trace_path,
+                 const std::string& report_dir) {
+  const afc::cli::Replay replay =
+      afc::cli::replay_frozen_file(params, !trace_path.empty() || !report_dir.empty());
   std::cout << "afc simulate: " << params << " (scheme " << replay.frozen.scheme << ", "
             << afc::io::parameters<afc::runtime::GpRobustFnnParams>(replay.frozen).rule_count()
             << " rules)\n"
@@ -91,6 +100,8 @@ int run_simulate(const std::string& params, const std::string& trace_path) {
     afc::io::write_file_atomically(trace_path, replay.result.trace.to_csv());
     std::cout << "wrote " << trace_path << "\n";
   }
+  if (!report_dir.empty())
+    afc::cli::write_replay_report(params, replay, report_dir, std::cout);
   return replay.result.metrics.diverged ? afc::cli::kExitFailure : afc::cli::kExitOk;
 }
 
@@ -125,11 +136,16 @@ int run_verify(const std::string& params) {
 
 int run_export(const std::string& params, const std::string& format, const std::string& out,
                const std::string& name) {
-  if (format != "cpp-header" && format != "fll") {
+  if (format != "cpp-header" && format != "fll" && format != "csv") {
     throw afc::io::InputError(params, "--format",
-                              "unknown format '" + format + "' (known: cpp-header, fll)");
+                              "unknown format '" + format + "' (known: cpp-header, fll, csv)");
   }
   const afc::io::FrozenFile frozen = afc::io::load_frozen_file(params);
+  if (format == "csv") {
+    for (const std::string& path : afc::cli::write_csv_tables(frozen, params, out))
+      std::cout << "wrote " << path << "\n";
+    return afc::cli::kExitOk;
+  }
   std::string header;
   try {
     header = format == "fll" ? afc::io::export_fll(frozen, name)
@@ -159,12 +175,21 @@ int main(int argc, char** argv) {
       "(the best run), OUT/convergence.csv and OUT/summary.txt, and logs every evaluation in\n"
       "OUT/checkpoint.jsonl. SIGINT or SIGTERM stops the search after the evaluation in progress,\n"
       "writes the best so far and exits with 130 or 143.\n"
+      "CONFIG is an afc-tune config (docs/config.md; `afc design --print-defaults` prints\n"
+      "one with every field) or a seed example's tune file (format afc-tune-example,\n"
+      "examples/*/tune.yaml).\n"
+      "Exit code 0: tuned; 1: failure; 2: bad input (error: FILE:LINE:COLUMN: FIELD: reason).\n"
       "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
   tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();
   tune->add_option("--out", out, "output directory (created if missing)");
   bool plots = false;
   tune->add_flag("--plots", plots,
-                 "also draw tracking.png, error.png, control.png, parameters.png (gnuplot)");
+                 "also draw tracking.png, error.png, control.png, parameters.png,\n"
+                 "convergence.png (gnuplot)");
+  bool report = false;
+  tune->add_flag("--report", report,
+                 "also draw the figures as SVG and PNG and write OUT/report.html, one\n"
+                 "self-contained page with the summary table and every figure");
   bool resume = false;
   tune->add_flag("--resume", resume,
                  "continue the run logged in OUT/checkpoint.jsonl (same config); the result is\n"
@@ -174,9 +199,14 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand(
       "simulate",
       "Replay a frozen controller on the scenario it was tuned on and print its metrics.\n"
+      "PARAMS is a gp_robust_fnn frozen file written by afc tune or afc design.\n"
+      "Exit code 0: the replay finished; 1: it diverged; 2: bad input.\n"
       "Example: afc simulate out/params.afc.json --trace replay.csv");
   simulate->add_option("params", params, "frozen parameter file (*.afc.json)")->required();
   simulate->add_option("--trace", trace, "also write the replay's trace as CSV");
+  std::string simulate_report;
+  simulate->add_option("--report", simulate_report,
+                       "also write DIR/trace.csv, the figures (SVG, PNG) and DIR/report.html");
 
   std::string equation, problem;
   CLI::App* solve = app.add_subcommand(
@@ -213,13 +243,20 @@ int main(int argc, char** argv) {
       "afc::runtime::GpRobustFnnController<double>.\n"
       "  fll:        the Takagi-Sugeno rule base (Gaussian sets, constant consequents) as a\n"
       "              fuzzylite engine, for gp_robust_fnn and mimo_regularised_fuzzy.\n"
+      "  csv:        tables for other tools, written into the directory --out: rules.csv (one\n"
+      "              row per rule: sets, centres, widths, consequents) and parameters.csv\n"
+      "              (name,row,column,value: gains, P, rates, bounds; docs/frozen-file.md).\n"
       "Example: afc export out/params.afc.json --format cpp-header --out controller.hpp\n"
-      "         afc export out/params.afc.json --format fll --out controller.fll");
+      "         afc export out/params.afc.json --format fll --out controller.fll\n"
+      "         afc export out/params.afc.json --format csv --out tables\n"
+      "Exit code 0: exported; 2: bad input (the file is verified first).");
   exporter->add_option("params", export_params, "frozen parameter file (*.afc.json)")->required();
   exporter->add_option("--format", export_format,
-                       "cpp-header (the controller as C++), or fll (its Takagi-Sugeno rule base "
-                       "as a fuzzylite engine; gp_robust_fnn, mimo_regularised_fuzzy)");
-  exporter->add_option("--out", export_out, "output file (default: standard output)");
+                       "cpp-header (the controller as C++), fll (its Takagi-Sugeno rule base "
+                       "as a fuzzylite engine; gp_robust_fnn, mimo_regularised_fuzzy), or csv "
+                       "(tables)");
+  exporter->add_option("--out", export_out,
+                       "output file (default: standard output); for csv, the directory (needed)");
   exporter->add_option("--name", export_name, "name of the generated function (a C++ identifier)");
 
   std::string reproduce_config, reproduce_out = "out";
@@ -233,7 +270,9 @@ int main(int argc, char** argv) {
       "(afc's numbers next to the paper's), OUT/summary.txt and, with --plots, the figures.\n"
       "Example: afc reproduce examples/seed004_two_link_robot/reproduce.yaml --out out/seed004 "
       "--plots\n"
-      "         afc reproduce --list");
+      "         afc reproduce --list\n"
+      "Exit code 0: ran (a diverged case is a finding, listed in the summary); 1: failure;\n"
+      "2: bad input.");
   reproduce->add_option("config", reproduce_config, "reproduction configuration (YAML)");
   reproduce->add_option("--out", reproduce_out, "output directory (created if missing)");
   reproduce->add_flag("--plots", reproduce_plots, "also draw the paper's figures as PNG (gnuplot)");
@@ -241,8 +280,29 @@ int main(int argc, char** argv) {
 
   CLI::App* list = app.add_subcommand(
       "list",
-      "List the registered schemes, the plants, the optimisers and the reproductions.\n"
+      "List the registered schemes, the plants, the optimisers (NLopt's derivative-free ones,\n"
+      "ipopt, ipopt_fd, ceres_lm) with their parameters, the seed tuning examples with their\n"
+      "parameters and the reproductions, on standard output. No input; exit code 0.\n"
       "Example: afc list");
+
+  std::string design_config, design_out = "out";
+  bool design_print_defaults = false;
+  CLI::App* design = app.add_subcommand(
+      "design",
+      "Design and freeze a controller without tuning it.\n"
+      "CONFIG is an afc-tune config: the controller is designed exactly as configured (kappa\n"
+      "from the poles, P from Lambda^T P + P Lambda + Q = 0, the certificate); or a seed\n"
+      "example's tune file (afc-tune-example): the paper's values are frozen. Writes\n"
+      "OUT/params.afc.json and prints the design summary (kappa, the poles, Q, P, lambda_min(P)\n"
+      "and the relative residual). --print-defaults prints an afc-tune config with every field\n"
+      "at its default, each with a comment (a valid config to start from).\n"
+      "Exit code 0: designed; 1: failure; 2: bad input.\n"
+      "Example: afc design examples/seed000_pendulum/tune.yaml --out out/design\n"
+      "         afc design --print-defaults > my_tune.yaml");
+  design->add_option("config", design_config, "afc-tune config or seed example tune file (YAML)");
+  design->add_option("--out", design_out, "output directory (created if missing)");
+  design->add_flag("--print-defaults", design_print_defaults,
+                   "print a complete afc-tune config with every field at its default");
 
   try {
     app.parse(argc, argv);
@@ -252,15 +312,27 @@ int main(int argc, char** argv) {
   }
   try {
     if (*tune)
-      return run_tune(config, out, plots, resume);
+      return run_tune(config, out, plots, report, resume);
     if (*simulate)
-      return run_simulate(params, trace);
+      return run_simulate(params, trace, simulate_report);
     if (*solve)
       return afc::cli::run_solve(equation, problem, std::cout, std::cerr);
     if (*verify)
       return run_verify(verify_params);
     if (*exporter)
       return run_export(export_params, export_format, export_out, export_name);
+    if (*design) {
+      if (design_print_defaults) {
+        std::cout << afc::cli::default_tune_config();
+        return afc::cli::kExitOk;
+      }
+      if (design_config.empty()) {
+        std::cerr << "error: design: give a CONFIG file (or --print-defaults)\n";
+        return afc::cli::kExitBadInput;
+      }
+      afc::cli::design_to_directory(design_config, design_out, std::cout);
+      return afc::cli::kExitOk;
+    }
     if (*list) {
       std::cout << afc::cli::list_everything();
       return afc::cli::kExitOk;

@@ -97,9 +97,10 @@ std::string list_reproductions() {
   return s.str();
 }
 
-int run_reproduce(const std::string& config_path, const std::string& out_dir, bool plots,
-                  std::ostream& log) {
-  const nlohmann::json tree = load_yaml_as_json(config_path);
+namespace {
+
+int run_reproduction(const nlohmann::json& tree, const std::string& config_path,
+                     const std::string& out_dir, bool plots, std::ostream& log) {
   const io::JsonField root(tree, config_path);
   root.require_only({"format", "version", "name", "reproduction", "options"});
   if (root.at("format").string() != "afc-reproduce")
@@ -152,6 +153,17 @@ int run_reproduce(const std::string& config_path, const std::string& out_dir, bo
   log << summary;
   // A diverged case is a finding of the reproduction (listed above), not a failure of the command.
   return kExitOk;
+}
+
+}  // namespace
+
+int run_reproduce(const std::string& config_path, const std::string& out_dir, bool plots,
+                  std::ostream& log) {
+  const YamlDocument document = load_yaml_document(config_path);
+  // Errors about the config (also those of the reproduction's run, about its options) carry the
+  // line and column of the field.
+  return document.read_located(
+      [&] { return run_reproduction(document.tree, config_path, out_dir, plots, log); });
 }
 
 }  // namespace afc::cli

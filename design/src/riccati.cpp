@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "blas.hpp"
+#include "dare_doubling.hpp"
+#include "quasi_triangular.hpp"
 #include "real_schur.hpp"
 
 // LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
@@ -39,7 +41,7 @@ namespace {
 
 // Up to this order the LAPACK workspace query (which costs about as much as a small
 // factorisation) is skipped: LAPACK's blocking starts at larger orders, and 66 m + 64 doubles
-// exceed the minimum workspaces of dgees (3 m) and dgges (8 m).
+// exceed the minimum workspaces of dgees (3 m), dgges (8 m) and dgeev without vectors (3 m).
 constexpr int kSkipQueryUpTo = 64;
 int small_workspace(int m) {
   return 66 * m + 64;
@@ -107,13 +109,23 @@ RiccatiResult no_stabilising_solution(std::string reason) {
   return r;
 }
 
+// LU factors of Y1 (LAPACK dgetrf: P Y1 = L U, packed), kept by the CARE for its Newton steps.
+struct BasisFactor {
+  Eigen::MatrixXd lu;
+  std::vector<int> pivots;
+};
+
 // X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2]
 // (LAPACK LU of Y1 with partial pivoting; X^T = Y1^{-T} Y2^T). Fails when the 1-norm condition
 // estimate of Y1 is below 1e-14.
-bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
-  Eigen::MatrixXd y1 = basis.topRows(n);
+bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x,
+                         BasisFactor& factor) {
+  Eigen::MatrixXd& y1 = factor.lu;
+  y1 = basis.topRows(n);
   const int order = static_cast<int>(n);
-  std::vector<int> pivots(static_cast<std::size_t>(n)), iwork(static_cast<std::size_t>(n));
+  std::vector<int>& pivots = factor.pivots;
+  pivots.resize(static_cast<std::size_t>(n));
+  std::vector<int> iwork(static_cast<std::size_t>(n));
   std::vector<double> work(static_cast<std::size_t>(4 * n));
   const double y1_norm = y1.cwiseAbs().colwise().sum().maxCoeff();
   int info = 0;
@@ -132,6 +144,37 @@ bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::Ma
   return x.allFinite();
 }
 
+bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
+  BasisFactor unused;
+  return solution_from_basis(basis, n, x, unused);
+}
+
+// The Newton-Kleinman correction N of (A - G X)^T N + N (A - G X) = -R(X) from the Schur form
+// already computed, without a new one: the stable invariant subspace [U11; U21] of the
+// Hamiltonian satisfies A - G X = U11 T11 U11^{-1} for the Schur solution X, so N = U11^{-T} M
+// U11^{-1} with T11^T M + M T11 = -U11^T R(X) U11 (quasi-triangular, Bartels-Stewart's back
+// substitution only). After a correction the identity holds only to first order, which makes
+// this an inexact Newton step; the caller keeps a step only when the residual falls.
+bool care_correction_from_schur(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
+                                const BasisFactor& factor, const Eigen::MatrixXd& rx,
+                                Eigen::MatrixXd& correction) {
+  const int n = static_cast<int>(t11.rows());
+  Eigen::MatrixXd ru, m;
+  detail::gemm('N', 'N', -1.0, rx, u11, 0.0, ru);
+  detail::gemm('T', 'N', 1.0, u11, ru, 0.0, m);
+  detail::solve_quasi_triangular_lyapunov(t11, m);
+  int info = 0;
+  dgetrs_("T", &n, &n, factor.lu.data(), &n, factor.pivots.data(), m.data(), &n, &info, 1);
+  if (info != 0)
+    return false;
+  correction = m.transpose();
+  dgetrs_("T", &n, &n, factor.lu.data(), &n, factor.pivots.data(), correction.data(), &n, &info, 1);
+  if (info != 0)
+    return false;
+  correction = symmetric_part(correction);
+  return correction.allFinite();
+}
+
 // Eigenvalues of M (LAPACK dgeev, no eigenvectors): used only when the closed-loop spectrum
 // cannot be read off the ordered Schur form (see closed_loop_abscissa in riccati.hpp).
 std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
@@ -139,9 +182,11 @@ std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
   std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
   double query = 0.0, unused = 0.0;
   int lwork = -1, info = 0;
-  dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
-         &lwork, &info, 1, 1);
-  lwork = std::max(3 * n, static_cast<int>(query));
+  if (n > kSkipQueryUpTo) {
+    dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
+           &lwork, &info, 1, 1);
+  }
+  lwork = std::max(small_workspace(n), static_cast<int>(query));
   std::vector<double> work(static_cast<std::size_t>(lwork));
   dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one,
          work.data(), &lwork, &info, 1, 1);
@@ -172,6 +217,8 @@ double largest(const std::vector<std::complex<double>>& values, const F& f) {
 // The Newton corrections moved X by less than this (relative, Frobenius): the closed-loop
 // eigenvalues of the Schur solution still describe X, to far better than they are needed.
 constexpr double kUnmovedSolution = 1e-8;
+// Largest relative size of a Newton correction computed from the Hamiltonian's Schur form.
+constexpr double kTrustedSchurCorrection = 1e-6;
 
 Eigen::MatrixXd care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                      const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
@@ -229,7 +276,8 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   }
   const bool near_axis = closest <= options.boundary_tolerance * h_norm;
   Eigen::MatrixXd x;
-  if (!solution_from_basis(vs.leftCols(n), n, x)) {
+  BasisFactor factor;
+  if (!solution_from_basis(vs.leftCols(n), n, x, factor)) {
     return no_stabilising_solution(
         "the stable invariant subspace has a singular upper block: no stabilising solution");
   }
@@ -237,37 +285,64 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   const Eigen::MatrixXd schur_solution = x;
 
   // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
-  // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N.
-  double residual = care_residual(a, g, q, x);
-  Eigen::MatrixXd closed_loop, gn, v;
+  // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N. Each step
+  // first tries the correction from the Hamiltonian's Schur form (no new Schur form); only if
+  // that does not lower the residual, the exact step with a Lyapunov solve of its own.
+  // The residual matrix of the current X is kept: it is the right-hand side of the next step.
+  const double a_norm = a.norm();
+  auto relative = [&](const Eigen::MatrixXd& xx, const Eigen::MatrixXd& residual_matrix) {
+    const double scale = q_norm + 2.0 * a_norm * xx.norm() + xx.squaredNorm() * g_norm;
+    return scale > 0.0 ? residual_matrix.norm() / scale : residual_matrix.norm();
+  };
+  Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x), candidate_rx;
+  double residual = relative(x, rx);
+  Eigen::MatrixXd closed_loop, gn, v, dn;
+  const Eigen::MatrixXd t11 = h.topLeftCorner(n, n), u11 = vs.topLeftCorner(n, n);
   for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
        ++step) {
-    const Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x);
-    closed_loop = a;
-    detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
-    const LyapunovResult l = solve_continuous_lyapunov(closed_loop, rx);
-    if (!l.ok())
-      break;
-    const Eigen::MatrixXd& dn = l.x;
-    detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
-    detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
-    // f(t) = ||(1 - t) R - t^2 V||^2: minimise over t in [0, 2] on a fine grid then polish.
-    const double rr = rx.squaredNorm(), rv = (rx.array() * v.array()).sum(), vv = v.squaredNorm();
-    auto f = [&](double t) {
-      return (1 - t) * (1 - t) * rr - 2 * (1 - t) * t * t * rv + t * t * t * t * vv;
-    };
-    double best_t = 1.0, best_f = f(1.0);
-    for (int i = 0; i <= 200; ++i) {
-      const double t = 0.01 * i;
-      if (f(t) < best_f)
-        best_f = f(t), best_t = t;
+    bool improved = false;
+    for (const bool from_schur : {true, false}) {
+      if (from_schur) {
+        if (!care_correction_from_schur(t11, u11, factor, rx, dn))
+          continue;
+      } else {
+        closed_loop = a;
+        detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
+        LyapunovResult l = solve_continuous_lyapunov(closed_loop, rx);
+        if (!l.ok())
+          break;
+        dn = std::move(l.x);
+      }
+      detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
+      detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
+      // f(t) = ||(1 - t) R - t^2 V||^2: minimise over t in [0, 2] on a fine grid then polish.
+      const double rr = rx.squaredNorm(), rv = (rx.array() * v.array()).sum(), vv = v.squaredNorm();
+      auto f = [&](double t) {
+        return (1 - t) * (1 - t) * rr - 2 * (1 - t) * t * t * rv + t * t * t * t * vv;
+      };
+      double best_t = 1.0, best_f = f(1.0);
+      for (int i = 0; i <= 200; ++i) {
+        const double t = 0.01 * i;
+        if (f(t) < best_f)
+          best_f = f(t), best_t = t;
+      }
+      Eigen::MatrixXd candidate = symmetric_part(x + best_t * dn);
+      // The Schur-form correction is exact only at the Schur solution; a large one (an
+      // ill-conditioned problem) is not trusted and the exact step is tried instead.
+      if (from_schur && best_t * dn.norm() > kTrustedSchurCorrection * x.norm())
+        continue;
+      candidate_rx = care_residual_matrix(a, g, q, candidate);
+      const double candidate_residual = relative(candidate, candidate_rx);
+      if (candidate_residual < residual) {
+        x = std::move(candidate);
+        std::swap(rx, candidate_rx);
+        residual = candidate_residual;
+        improved = true;
+        break;
+      }
     }
-    const Eigen::MatrixXd candidate = symmetric_part(x + best_t * dn);
-    const double candidate_residual = care_residual(a, g, q, candidate);
-    if (!(candidate_residual < residual))
+    if (!improved)
       break;
-    x = candidate;
-    residual = candidate_residual;
     result.newton_steps = step + 1;
   }
   // The closed-loop eigenvalues of the Schur solution are the stable Hamiltonian eigenvalues
@@ -362,15 +437,94 @@ double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
   return scale > 0.0 ? res.norm() / scale : res.norm();
 }
 
-RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
-                         const RiccatiOptions& options) {
+namespace {
+
+// K = (R + B^T X B)^{-1} B^T X A.
+Eigen::MatrixXd dare_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                          const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd btx, btxa;
+  detail::gemm('T', 'N', 1.0, b, x, 0.0, btx);
+  detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
+  return Eigen::MatrixXd((r + btx * b).ldlt().solve(btxa));
+}
+
+// Spectral radius of A - B K(X) from its eigenvalues (NaN when they could not be computed).
+double dare_closed_loop_radius(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                               const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd closed_loop = a;
+  detail::gemm('N', 'N', -1.0, b, dare_gain(a, b, r, x), 1.0, closed_loop);
+  return largest(eigenvalues(closed_loop), [](const auto& lambda) { return std::abs(lambda); });
+}
+
+// Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k, while
+// the relative residual is above the threshold and keeps falling. Returns the residual of x.
+double refine_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                   const Eigen::MatrixXd& r, const RiccatiOptions& options, Eigen::MatrixXd& x,
+                   int& steps) {
+  double residual = dare_residual(a, b, q, r, x);
+  Eigen::MatrixXd closed_loop;
+  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
+       ++step) {
+    const Eigen::MatrixXd k = dare_gain(a, b, r, x);
+    closed_loop = a;
+    detail::gemm('N', 'N', -1.0, b, k, 1.0, closed_loop);
+    const LyapunovResult s =
+        solve_discrete_lyapunov(closed_loop, symmetric_part(q + k.transpose() * r * k));
+    if (!s.ok())
+      break;
+    const double candidate_residual = dare_residual(a, b, q, r, s.x);
+    if (!(candidate_residual < residual))
+      break;
+    x = s.x;
+    residual = candidate_residual;
+    steps = step + 1;
+  }
+  return residual;
+}
+
+// A doubling solution is kept when it is finite, stabilises A - B K (checked on the eigenvalues,
+// with the same unit-circle margin as the QZ method) and its relative residual is below this; a
+// solution that is accurate but fails it is recomputed by QZ rather than returned.
+constexpr double kDoublingAcceptedResidual = 1e-12;
+
+RiccatiResult dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                               const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                               const Eigen::MatrixXd& g, const RiccatiOptions& options) {
   RiccatiResult result;
-  result.reason = check_inputs(a, &b, &r, q);
-  if (!result.reason.empty())
+  result.method = RiccatiMethod::kDoubling;
+  detail::DoublingResult d = detail::solve_dare_by_doubling(a, g, q, options.max_doubling_steps);
+  result.doubling_steps = d.iterations;
+  if (!d.converged) {
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = d.reason;
     return result;
+  }
+  Eigen::MatrixXd x = std::move(d.x);
+  const double residual = refine_dare(a, b, q, r, options, x, result.newton_steps);
+  result.closed_loop_abscissa = dare_closed_loop_radius(a, b, r, x);
+  if (!(result.closed_loop_abscissa < 1.0 - options.boundary_tolerance) ||
+      !(residual <= kDoublingAcceptedResidual)) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "the doubling solution fails the checks (spectral radius of A - B K %.3g, "
+                  "relative residual %.3g)",
+                  result.closed_loop_abscissa, residual);
+    result.status = RiccatiStatus::kNoStabilisingSolution;
+    result.reason = why;
+    return result;
+  }
+  result.status = RiccatiStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
+}
+
+RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                        const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                                        const Eigen::MatrixXd& g, const RiccatiOptions& options) {
+  RiccatiResult result;
+  result.method = RiccatiMethod::kGeneralisedSchur;
   const int n = static_cast<int>(a.rows()), m = 2 * n;
-  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
   Eigen::MatrixXd l = Eigen::MatrixXd::Zero(m, m), mm = Eigen::MatrixXd::Zero(m, m);
   l.topLeftCorner(n, n) = a;
   l.bottomLeftCorner(n, n) = -q;
@@ -415,39 +569,11 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
         "the stable deflating subspace has a singular upper block: no stabilising solution");
   }
   const Eigen::MatrixXd schur_solution = x;
-  // The gain K = (R + B^T X B)^{-1} B^T X A of the current X.
-  auto gain_of = [&](const Eigen::MatrixXd& xx) {
-    Eigen::MatrixXd btx, btxa;
-    detail::gemm('T', 'N', 1.0, b, xx, 0.0, btx);
-    detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
-    return Eigen::MatrixXd((r + btx * b).ldlt().solve(btxa));
-  };
-  // Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k.
-  double residual = dare_residual(a, b, q, r, x);
-  Eigen::MatrixXd closed_loop;
-  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
-       ++step) {
-    const Eigen::MatrixXd k = gain_of(x);
-    closed_loop = a;
-    detail::gemm('N', 'N', -1.0, b, k, 1.0, closed_loop);
-    const LyapunovResult s =
-        solve_discrete_lyapunov(closed_loop, symmetric_part(q + k.transpose() * r * k));
-    if (!s.ok())
-      break;
-    const double candidate_residual = dare_residual(a, b, q, r, s.x);
-    if (!(candidate_residual < residual))
-      break;
-    x = s.x;
-    residual = candidate_residual;
-    result.newton_steps = step + 1;
-  }
+  const double residual = refine_dare(a, b, q, r, options, x, result.newton_steps);
   // As for the CARE: the stable pencil eigenvalues are those of A - B K for the Schur solution.
   result.closed_loop_abscissa = 0.0;
   if ((x - schur_solution).norm() > kUnmovedSolution * x.norm()) {
-    closed_loop = a;
-    detail::gemm('N', 'N', -1.0, b, gain_of(x), 1.0, closed_loop);
-    result.closed_loop_abscissa =
-        largest(eigenvalues(closed_loop), [](const auto& lambda) { return std::abs(lambda); });
+    result.closed_loop_abscissa = dare_closed_loop_radius(a, b, r, x);
   } else {
     for (int i = 0; i < n; ++i)
       result.closed_loop_abscissa =
@@ -459,6 +585,32 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   result.status = RiccatiStatus::kOk;
   result.x = std::move(x);
   result.relative_residual = residual;
+  return result;
+}
+
+}  // namespace
+
+RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options) {
+  RiccatiResult result;
+  result.reason = check_inputs(a, &b, &r, q);
+  if (!result.reason.empty())
+    return result;
+  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
+  int doubling_steps = 0;
+  std::string doubling_failure;
+  if (options.dare_method != DareMethod::kGeneralisedSchur) {
+    result = dare_by_doubling(a, b, q, r, g, options);
+    if (result.ok() || options.dare_method == DareMethod::kDoubling)
+      return result;
+    doubling_steps = result.doubling_steps;
+    doubling_failure = result.reason;
+  }
+  result = dare_by_generalised_schur(a, b, q, r, g, options);
+  result.doubling_steps = doubling_steps;
+  if (!result.ok() && !doubling_failure.empty())
+    result.reason += " (doubling: " + doubling_failure + ")";
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include "afc/design/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -35,10 +36,29 @@ std::string Scenario::validate(const Plant& plant) const {
     return "references: expected " + std::to_string(outputs) + " (one per output), got " +
            std::to_string(references.size());
   }
-  for (const Signal& r : references) {
+  for (std::size_t i = 0; i < references.size(); ++i) {
+    const Signal& r = references[i];
     if (!r.differentiable())
-      return "references: a reference must be differentiable (constant, sine, exponential or a sum "
-             "of these)";
+      return "references: a reference must be differentiable (constant, sine, exponential, "
+             "reference_model or a sum of these)";
+    if (r.shape != Signal::Shape::kReferenceModel)
+      continue;
+    // The controller reads r .. r^(rho); the model's r^(n) is the highest bounded derivative.
+    const int rho = companion ? companion->relative_degrees()[i] : 2;
+    const std::string at = "references[" + std::to_string(i) + "].";
+    if (r.model_order < std::max(rho, 1) || r.model_order > 8) {
+      return at + "order: must lie in [" + std::to_string(std::max(rho, 1)) +
+             ", 8] (the controller reads " + std::to_string(rho) + " derivatives)";
+    }
+    if (!(r.angular_frequency > 0.0) || !std::isfinite(r.angular_frequency))
+      return at + "angular_frequency: must be > 0";
+    for (std::size_t j = 0; j < r.steps.size(); ++j) {
+      const auto& [time, value] = r.steps[j];
+      if (!std::isfinite(time) || !std::isfinite(value))
+        return at + "steps: must be finite";
+      if (j > 0 && time < r.steps[j - 1].first)
+        return at + "steps: times must be non-decreasing";
+    }
   }
   if (!disturbances.empty() &&
       disturbances.size() != static_cast<std::size_t>(plant.disturbance_dimension())) {

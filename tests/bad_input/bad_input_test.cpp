@@ -1,7 +1,9 @@
 // The bad-input catalogue (tests/bad_input/catalogue.json, written by make_cases.py): every case
 // runs the afc binary on a scratch copy of one file in tests/bad_input/cases/ and must fail with
-// the catalogue's exit code and an "error: FILE: FIELD: reason" line containing its message,
-// leaving nothing behind in the scratch directory (no output file, no temporary).
+// the catalogue's exit code and an "error: FILE: FIELD: reason" line containing its message
+// ("error: FILE:LINE:COLUMN: FIELD: reason" for a case that states where in its YAML the field
+// at fault is written), leaving nothing behind in the scratch directory (no output file, no
+// temporary).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,6 +46,7 @@ std::string shell_quote(const std::string& s) {
 struct Case {
   std::string name, category, file, args, message, description, known_bug;
   int exit_code = 2;
+  int line = 0, column = 0;  ///< 1-based; 0 when the message names no place
   bool sealed = false;
 };
 
@@ -70,6 +73,8 @@ std::vector<Case> load_cases() {
       c.message = j.at("message").get<std::string>();
       c.description = j.at("description").get<std::string>();
       c.sealed = j.value("sealed", false);
+      c.line = j.value("line", 0);
+      c.column = j.value("column", 0);
       c.known_bug = j.value("known_bug", std::string());
       out.push_back(std::move(c));
     }
@@ -152,7 +157,9 @@ TEST_P(BadInput, FailsWithItsMessageAndLeavesNothingBehind) {
   const AfcRun r = run_afc(c.args, input, out, scratch.path());
   const std::string context = c.description + "\n  command: " + r.command + "\n  stderr: " + r.err;
   EXPECT_EQ(r.exit_code, c.exit_code) << context;
-  const std::string prefix = "error: " + input.string() + ": ";
+  const std::string place =
+      c.line > 0 ? ":" + std::to_string(c.line) + ":" + std::to_string(c.column) : std::string();
+  const std::string prefix = "error: " + input.string() + place + ": ";
   EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << "expected the message to start with " << prefix << "\n"
                                         << context;
   EXPECT_NE(r.err.find(c.message), std::string::npos)
@@ -181,6 +188,12 @@ TEST(CatalogueTest, IsCompleteAndDocumented) {
     EXPECT_FALSE(c.message.empty()) << c.name;
     EXPECT_FALSE(c.description.empty()) << c.name;
     EXPECT_EQ(c.exit_code, 2) << c.name << ": every catalogued case is bad input";
+    // Errors about a YAML config name the line and column of the field at fault.
+    const bool yaml = fs::path(c.file).extension() == ".yaml";
+    if (yaml && !read_text(kRoot / "cases" / c.file).empty()) {
+      EXPECT_GT(c.line, 0) << c.name << ": a YAML case states the line of its fault";
+      EXPECT_GT(c.column, 0) << c.name;
+    }
     categories.insert(c.category);
   }
   for (const auto& e : fs::directory_iterator(kRoot / "cases"))

@@ -111,12 +111,26 @@ CASES = []
 NAMES = set()
 
 
+def place(text, anchor):
+    """The 1-based line and column where `anchor` (unique in `text`) starts."""
+    assert text.count(anchor) == 1, "place anchor not unique in the case: %r" % anchor
+    at = text.index(anchor)
+    line = text.count("\n", 0, at) + 1
+    column = at - (text.rfind("\n", 0, at) + 1) + 1
+    return line, column
+
+
 def add(name, category, filename, text, args, message, description, exit_code=2, sealed=False,
-        known_bug=None):
+        known_bug=None, where=None):
+    """`where`: for a YAML case, the text in the case at whose start the field at fault is written
+    (a mapping member's key, a list element, or the mapping a missing key belongs to); afc must
+    print that line and column."""
     assert name not in NAMES, name
     NAMES.add(name)
     case = {"name": name, "category": category, "file": filename, "args": args,
             "exit_code": exit_code, "message": message, "description": description}
+    if where is not None:
+        case["line"], case["column"] = place(text, where) if isinstance(where, str) else where
     if sealed:
         case["sealed"] = True
     if known_bug:
@@ -201,118 +215,151 @@ OB = "observer_it2_fnn"
 tune_text("tune_empty_file", "truncated", "",
           "expected a mapping at the top level",
           "an empty config: nothing to read")
-tune_text("tune_truncated_mid_mapping", "truncated",
-          TUNE[:TUNE.index("  reference: {shape: sine, amplitude: 0.1047") + 30],
-          "line 19, column 1: end of map flow not found",
-          "the file stops inside a flow mapping: a YAML syntax error with its line and column")
+TRUNCATED = TUNE[:TUNE.index("  reference: {shape: sine, amplitude: 0.1047") + 30]
+tune_text("tune_truncated_mid_mapping", "truncated", TRUNCATED,
+          "end of map flow not found",
+          "the file stops inside a flow mapping: a YAML syntax error at the line where the file "
+          "ends (yaml-cpp places the end of the stream in column 1)",
+          where=(TRUNCATED.count("\n") + 1, 1))
 tune_text("tune_truncated_section", "truncated", TUNE[:TUNE.index("\ntuning:") + 1],
           "tuning: missing",
-          "the file stops before the tuning section")
+          "the file stops before the tuning section (placed at the top-level mapping)",
+          where="format: afc-tune")
 tune("tune_wrong_format", "format and version", "format: afc-tune", "format: afc-params",
      "format: expected \"afc-tune\"",
-     "a config of another afc format")
+     "a config of another afc format",
+     where="format: afc-params")
 tune("tune_future_version", "format and version", "version: 1", "version: 2",
      "version: only version 1 is supported",
-     "a config from a newer afc")
+     "a config from a newer afc",
+     where="version: 2")
 tune("tune_unknown_scheme", "unknown scheme", "scheme: gp_robust_fnn", "scheme: gp_robust_fnx",
      "controller.scheme: unknown scheme 'gp_robust_fnx' (known: gp_robust_fnn)",
-     "a misspelt scheme name")
+     "a misspelt scheme name",
+     where="scheme: gp_robust_fnx")
 tune("tune_unknown_key", "unknown or missing key", "\ntuning:\n", "\ntunning: {}\ntuning:\n",
      "tunning: unknown key (expected one of: format, version, name, plant, scenario, controller, "
      "tuning)",
-     "a misspelt top-level section next to the right one")
+     "a misspelt top-level section next to the right one",
+     where="tunning: {}")
 tune("tune_missing_field", "unknown or missing key", "    learning_rate: 10.0\n", "",
      "controller.adaptation.learning_rate: missing",
-     "a required field left out")
+     "a required field left out",
+     where="adaptation:")
 tune("tune_duplicate_key", "unknown or missing key", "  plant_step: 1.0e-4\n",
      "  plant_step: 1.0e-4\n  plant_step: 1.0e-3\n",
-     "plant_step: duplicate key (line 18)",
-     "a key given twice (YAML would silently keep one)")
+     "scenario.plant_step: duplicate key (first given on line 17)",
+     "a key given twice (YAML would silently keep one)",
+     where="plant_step: 1.0e-3")
 tune("tune_wrong_type_string", "wrong type", "learning_rate: 10.0", "learning_rate: fast",
      "controller.adaptation.learning_rate: expected a number, got a string",
-     "a word where a number belongs")
+     "a word where a number belongs",
+     where="learning_rate: fast")
 tune("tune_wrong_type_integer", "wrong type", "max_evaluations: 2", "max_evaluations: 2.5",
      "tuning.max_evaluations: expected an integer, got a number",
-     "a fraction where a count belongs")
+     "a fraction where a count belongs",
+     where="max_evaluations: 2.5")
 tune("tune_wrong_type_list", "wrong type", "radii: [30.0, 30.0, 30.0, 15.0]", "radii: 30.0",
      "controller.adaptation.radii: expected a list, got a number",
-     "a scalar where a list belongs")
+     "a scalar where a list belongs",
+     where="radii: 30.0")
 tune("tune_wrong_type_mapping", "wrong type", "b_hat: {floor: 0.05, projection: false}",
      "b_hat: 0.05",
      "controller.b_hat: expected a mapping, got a number",
-     "a scalar where a mapping belongs")
+     "a scalar where a mapping belongs",
+     where="b_hat: 0.05")
 tune("tune_wrong_size_radii", "wrong dimensions", "radii: [30.0, 30.0, 30.0, 15.0]",
      "radii: [30.0, 15.0]",
      "controller.adaptation.radii: expected 4 numbers, got 2",
-     "one radius per consequent block (n + 2 = 4) is required")
+     "one radius per consequent block (n + 2 = 4) is required",
+     where="radii: [30.0, 15.0]")
 tune("tune_wrong_size_lyapunov_q", "wrong dimensions", "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]",
      "lyapunov_q: [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 10.0]]",
      "controller.lyapunov_q: expected 2 rows, got 3",
-     "Q must be n x n for the second-order pendulum")
+     "Q must be n x n for the second-order pendulum",
+     where="lyapunov_q:")
 tune("tune_wrong_size_inputs", "wrong dimensions",
      "      - {min: -50.0, max: 50.0, sets: 2}\n", "",
      "controller.memberships.inputs: expected n + 1 = 3 inputs (x_0 then u_0)",
-     "the u_0 input of the fuzzy system left out")
+     "the u_0 input of the fuzzy system left out",
+     where="inputs:")
 tune("tune_wrong_size_initial_state", "wrong dimensions",
      "initial_state: [0.10471975511965977, 0.0]",
      "initial_state: [0.10471975511965977, 0.0, 0.0]",
      "scenario.initial_state: expected 2 values",
-     "three initial states for a two-state plant")
+     "three initial states for a two-state plant",
+     where="initial_state:")
 tune("tune_nan", "NaN/Inf", "learning_rate: 10.0", "learning_rate: .nan",
      "controller.adaptation.learning_rate: must be finite",
-     "a YAML NaN")
+     "a YAML NaN",
+     where="learning_rate: .nan")
 tune("tune_inf", "NaN/Inf", "duration: 0.05", "duration: .inf",
      "scenario.duration: must be finite",
-     "an infinite simulation")
+     "an infinite simulation",
+     where="duration: .inf")
 tune("tune_negative_inf", "NaN/Inf", "switching_gain: 20.0", "switching_gain: -.inf",
      "controller.robust.switching_gain: must be finite",
-     "a YAML minus infinity")
+     "a YAML minus infinity",
+     where="switching_gain: -.inf")
 tune("tune_null", "NaN/Inf", "learning_rate: 10.0", "learning_rate: ~",
      "controller.adaptation.learning_rate: missing: the value is null",
-     "an explicit null is not a default")
+     "an explicit null is not a default",
+     where="learning_rate: ~")
 tune("tune_negative_width", "negative widths",
      "{min: -0.5235987755982988, max: 0.5235987755982988, sets: 2}\n      - {min: -50.0",
      "{min: -0.5235987755982988, max: 0.5235987755982988, sets: 2, width: -1.0}\n"
      "      - {min: -50.0",
      "controller.memberships.inputs[1].width: must be > 0, got -1",
-     "a Gaussian of negative width")
+     "a Gaussian of negative width",
+     where="width: -1.0")
 tune("tune_zero_width", "negative widths", "{min: -50.0, max: 50.0, sets: 2}",
      "{min: -50.0, max: 50.0, sets: 2, width: 0.0}",
      "controller.memberships.inputs[2].width: must be > 0, got 0",
-     "a Gaussian of zero width (division by zero)")
+     "a Gaussian of zero width (division by zero)",
+     where="width: 0.0")
 tune("tune_zeta_above", "zeta outside [1, 2]", "zeta: 2.0", "zeta: 2.5",
      "controller.adaptation.zeta: must lie in [1, 2]",
-     "projection band wider than the theory allows")
+     "projection band wider than the theory allows",
+     where="zeta: 2.5")
 tune("tune_zeta_below", "zeta outside [1, 2]", "zeta: 2.0", "zeta: 0.99",
      "controller.adaptation.zeta: must lie in [1, 2]",
-     "outer radius inside the inner one")
+     "outer radius inside the inner one",
+     where="zeta: 0.99")
 tune("tune_non_hurwitz_gains", "non-Hurwitz gains", "pole_rate: 1.0", "pole_rate: -1.0",
      "controller.error_dynamics.pole_rate: must be > 0, got -1",
-     "error dynamics (s + a)^n with a < 0: the gains kappa would not be Hurwitz")
+     "error dynamics (s + a)^n with a < 0: the gains kappa would not be Hurwitz",
+     where="pole_rate: -1.0")
 tune("tune_q_not_positive_definite", "P/Q not positive definite",
      "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]", "lyapunov_q: [[10.0, 0.0], [0.0, -1.0]]",
-     "controller: lyapunov_q: smallest eigenvalue",
-     "Q with a negative eigenvalue: the Lyapunov certificate needs Q > 0")
+     "controller.lyapunov_q: smallest eigenvalue",
+     "Q with a negative eigenvalue: the Lyapunov certificate needs Q > 0",
+     where="lyapunov_q:")
 tune("tune_q_not_symmetric", "P/Q not positive definite",
      "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]", "lyapunov_q: [[10.0, 1.0], [0.0, 10.0]]",
-     "controller: lyapunov_q: Q must be symmetric",
-     "an asymmetric Q")
+     "controller.lyapunov_q: Q must be symmetric",
+     "an asymmetric Q",
+     where="lyapunov_q:")
 tune("tune_huge_sets", "huge sizes", "{min: -50.0, max: 50.0, sets: 2}",
      "{min: -50.0, max: 50.0, sets: 100000}",
      "controller.memberships.inputs[2].sets: must lie in [1, 64]",
-     "10^5 fuzzy sets on one input")
+     "10^5 fuzzy sets on one input",
+     where="sets: 100000")
 tune("tune_huge_evaluations", "huge sizes", "max_evaluations: 2", "max_evaluations: 1000000000",
      "tuning.max_evaluations: must lie in [1, 1000000]",
-     "a billion optimiser evaluations")
+     "a billion optimiser evaluations",
+     where="max_evaluations: 1000000000")
 tune("tune_huge_duration", "huge sizes", "duration: 0.05", "duration: 1.0e9",
      "scenario.duration: more than 1e9 plant steps",
-     "a simulation of 10^13 plant steps")
+     "a simulation of 10^13 plant steps",
+     where="duration: 1.0e9")
 tune("tune_sample_time_not_multiple", "range", "sample_time: 1.0e-4", "sample_time: 3.0e-5",
      "controller.sample_time: must be an integer multiple of plant_step",
-     "a controller period that is not a whole number of plant steps")
+     "a controller period that is not a whole number of plant steps",
+     where="sample_time: 3.0e-5")
 tune("tune_unknown_algorithm", "range", "algorithm: LN_BOBYQA", "algorithm: LD_LBFGS",
      "tuning.algorithm: 'LD_LBFGS' is not a derivative-free NLopt algorithm",
-     "a gradient-based optimiser (the cost has no gradient)")
+     "a gradient-based optimiser (the cost has no gradient)",
+     where="algorithm: LD_LBFGS")
 
 # --- Frozen files (base/*.afc.json) for afc verify / simulate / export -------------------------
 
@@ -616,27 +663,34 @@ problem("solve_g_and_b", "unknown or missing key", "care",
 reproduce("reproduce_wrong_format", "format and version", "format: afc-reproduce",
           "format: afc-tune",
           "format: must be 'afc-reproduce'",
-          "a tune config's format line")
+          "a tune config's format line",
+     where="format: afc-tune")
 reproduce("reproduce_future_version", "format and version", "version: 1", "version: 2",
           "version: unsupported version (this afc reads version 1)",
-          "a reproduction config from a newer afc")
+          "a reproduction config from a newer afc",
+     where="version: 2")
 reproduce("reproduce_unknown_reproduction", "unknown scheme",
           "reproduction: seed000_parameter_drift", "reproduction: seed000_parameter_drfit",
           "reproduction: ",
-          "a misspelt reproduction name")
+          "a misspelt reproduction name",
+     where="reproduction: seed000_parameter_drfit")
 reproduce("reproduce_unknown_option", "unknown or missing key", "  radius: 1.5",
           "  raduis: 1.5",
           "options.raduis: unknown key (expected one of: duration, radius, zeta)",
-          "a misspelt option")
+          "a misspelt option",
+     where="raduis: 1.5")
 reproduce("reproduce_zeta_above", "zeta outside [1, 2]", "zeta: 1.0", "zeta: 2.5",
           "options.zeta: must lie in [1, 2]",
-          "the drift example's projection band with zeta above 2")
+          "the drift example's projection band with zeta above 2",
+     where="zeta: 2.5")
 reproduce("reproduce_negative_radius", "negative widths", "radius: 1.5", "radius: -1.5",
           "options.radius: must be > 0, got -1.5",
-          "a negative projection radius m_a")
+          "a negative projection radius m_a",
+     where="radius: -1.5")
 reproduce("reproduce_huge_duration", "huge sizes", "duration: 10.0", "duration: 1.0e300",
           "options.duration: must be at most 100000 s",
-          "a 10^300-second run")
+          "a 10^300-second run",
+     where="duration: 1.0e300")
 
 
 # --- Write ------------------------------------------------------------------------------------
@@ -657,7 +711,8 @@ def main():
         "generated_by": "tests/bad_input/make_cases.py (edit there, then rerun it)",
         "usage": "each case: afc ARGS with {input} = a scratch copy of cases/FILE and {out} = a "
                  "path in the same scratch directory; expect EXIT_CODE, stderr "
-                 "'error: <input>: ...' containing MESSAGE, and no file left behind",
+                 "'error: <input>: ...' (or 'error: <input>:LINE:COLUMN: ...' when the case "
+                 "states LINE and COLUMN) containing MESSAGE, and no file left behind",
         "cases": [case for case, _ in CASES],
     }
     with open(os.path.join(HERE, "catalogue.json"), "w", encoding="utf-8") as f:

@@ -140,5 +140,97 @@ TEST(Dare, RandomProblemsAreSolvedToRoundOff) {
   }
 }
 
+TEST(Care, SchurFormNewtonStepOnlyLowersTheResidual) {
+  // Newton steps start from the Hamiltonian's Schur form; forcing them (threshold 0) must keep
+  // the Schur solution (to round-off) and never raise its residual.
+  for (int n : {3, 12, 40}) {
+    std::mt19937 rng(static_cast<unsigned>(300 + n));
+    // Well conditioned (inputs on about half the states, Q > I): X is determined to round-off.
+    const int inputs = n / 2 + 1;
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
+                          b = test::random_matrix(n, inputs, rng),
+                          c = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+    const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n) + c.transpose() * c,
+                          rr = Eigen::MatrixXd::Identity(inputs, inputs);
+    RiccatiOptions schur_only, always;
+    schur_only.refinement_threshold = 1.0;
+    always.refinement_threshold = 0.0;
+    const RiccatiResult plain = solve_care(a, b, q, rr, schur_only),
+                        refined = solve_care(a, b, q, rr, always);
+    ASSERT_TRUE(plain.ok() && refined.ok()) << plain.reason << refined.reason;
+    EXPECT_EQ(plain.newton_steps, 0);
+    EXPECT_LE(refined.relative_residual, plain.relative_residual) << n;
+    EXPECT_LT(refined.relative_residual, 1e-15) << n;
+    EXPECT_LT((refined.x - plain.x).norm(), 1e-12 * plain.x.norm()) << n;
+  }
+}
+
+TEST(Dare, DoublingAgreesWithTheGeneralisedSchurMethod) {
+  for (int n : {2, 10, 40}) {
+    std::mt19937 rng(static_cast<unsigned>(200 + n));
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.2 / std::sqrt(n)),
+                          b = test::random_matrix(n, 3, rng), c = test::random_matrix(n, n, rng);
+    const Eigen::MatrixXd q = c.transpose() * c, rr = Eigen::Matrix3d::Identity();
+    RiccatiOptions doubling, qz;
+    doubling.dare_method = DareMethod::kDoubling;
+    qz.dare_method = DareMethod::kGeneralisedSchur;
+    const RiccatiResult x_sda = solve_dare(a, b, q, rr, doubling),
+                        x_qz = solve_dare(a, b, q, rr, qz);
+    ASSERT_TRUE(x_sda.ok()) << x_sda.reason;
+    ASSERT_TRUE(x_qz.ok()) << x_qz.reason;
+    EXPECT_EQ(x_sda.method, RiccatiMethod::kDoubling);
+    EXPECT_EQ(x_qz.method, RiccatiMethod::kGeneralisedSchur);
+    EXPECT_GT(x_sda.doubling_steps, 0);
+    EXPECT_LT((x_sda.x - x_qz.x).norm(), 1e-12 * x_qz.x.norm()) << n;
+    EXPECT_LT(dare_residual(a, b, q, rr, x_sda.x), 1e-14) << n;
+    EXPECT_NEAR(x_sda.closed_loop_abscissa, x_qz.closed_loop_abscissa, 1e-10) << n;
+  }
+}
+
+TEST(Dare, SingularAIsSolved) {
+  // A = [0 1; 0 0] (nilpotent, singular: the symplectic-matrix Schur method needs A^{-1}),
+  // B = [0; 1], Q = I, R = 1. The DARE reduces to x11 = 1, x12 = 0, x22 = 1 + x11 = 2:
+  // A^T X A = [0 0; 0 x11] and A^T X B = [0; x12] = 0 make the feedback term vanish.
+  const Eigen::Matrix2d a = (Eigen::Matrix2d() << 0, 1, 0, 0).finished();
+  const Eigen::Vector2d b(0, 1);
+  for (const DareMethod method : {DareMethod::kAuto, DareMethod::kGeneralisedSchur}) {
+    RiccatiOptions options;
+    options.dare_method = method;
+    const RiccatiResult r =
+        solve_dare(a, b, Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Ones(1, 1), options);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    EXPECT_LT((r.x - (Eigen::Matrix2d() << 1, 0, 0, 2).finished()).norm(), 1e-14);
+    EXPECT_LT(r.closed_loop_abscissa, 1.0);
+  }
+}
+
+TEST(Dare, FallsBackToQzWhenDoublingStops) {
+  std::mt19937 rng(77);
+  const Eigen::MatrixXd a = test::random_matrix(6, 6, rng, 0.6), b = test::random_matrix(6, 2, rng);
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(6, 6), rr = Eigen::Matrix2d::Identity();
+  RiccatiOptions one_step;
+  one_step.max_doubling_steps = 1;  // too few to converge
+  const RiccatiResult r = solve_dare(a, b, q, rr, one_step);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.method, RiccatiMethod::kGeneralisedSchur);
+  EXPECT_EQ(r.doubling_steps, 1);
+  EXPECT_LT(dare_residual(a, b, q, rr, r.x), 1e-14);
+  // Doubling alone reports that it stopped instead of returning its unconverged iterate.
+  one_step.dare_method = DareMethod::kDoubling;
+  const RiccatiResult alone = solve_dare(a, b, q, rr, one_step);
+  EXPECT_EQ(alone.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_TRUE(alone.x.size() == 0);
+  EXPECT_NE(alone.reason.find("did not converge"), std::string::npos) << alone.reason;
+}
+
+TEST(Dare, NoStabilisingSolutionIsReportedByBothMethods) {
+  // A = 1 with B = 0: the unit-circle eigenvalue cannot be moved.
+  const RiccatiResult r = solve_dare(Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1),
+                                     Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Ones(1, 1));
+  EXPECT_EQ(r.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_EQ(r.x.size(), 0);
+  EXPECT_NE(r.reason.find("doubling"), std::string::npos) << r.reason;
+}
+
 }  // namespace
 }  // namespace afc::design

@@ -218,5 +218,40 @@ TEST(OtherSchemes, StepDoesNotAllocate) {
   EXPECT_EQ(u[0], previous);
 }
 
+// Ten outputs (more than any seed): G = diag(1..10), F = 0, so u_i = nu_i / (i + 1) exactly.
+struct TenOutputModel {
+  void drift(const double*, double* f) const {
+    for (int i = 0; i < 10; ++i)
+      f[i] = 0.0;
+  }
+  void input_gain(const double*, double* g) const {
+    for (int i = 0; i < 100; ++i)
+      g[i] = 0.0;
+    for (int i = 0; i < 10; ++i)
+      g[i * 10 + i] = i + 1.0;
+  }
+};
+
+TEST(FeedbackLinearisationBaseline, SolvesForTenOutputsAndRefusesMismatchedGains) {
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(10, 3.0);
+  const Eigen::VectorXd k0 = Eigen::VectorXd::Constant(10, 2.0);
+  FeedbackLinearisation<TenOutputModel> baseline(TenOutputModel{}, lambda, k0);
+  double x[20], r[30], u[10];
+  for (int i = 0; i < 10; ++i) {
+    x[2 * i] = 0.1 * i, x[2 * i + 1] = -0.05 * i;
+    r[3 * i] = 0.2, r[3 * i + 1] = 0.0, r[3 * i + 2] = 0.5;
+  }
+  baseline.step(x, r, u);
+  EXPECT_EQ(baseline.faults(), 0u);
+  for (int i = 0; i < 10; ++i) {
+    const double e = r[3 * i] - x[2 * i], e_dot = r[3 * i + 1] - x[2 * i + 1];
+    const double nu = r[3 * i + 2] + 3.0 * e_dot + 2.0 * (e_dot + 3.0 * e);
+    EXPECT_NEAR(u[i], nu / (i + 1.0), 1e-15) << "output " << i;
+  }
+  EXPECT_THROW(FeedbackLinearisation<TenOutputModel>(TenOutputModel{}, lambda,
+                                                     Eigen::VectorXd::Constant(9, 2.0)),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace afc::runtime

@@ -1,9 +1,8 @@
 // The tuning targets of seeds 000, 003 and 004 (examples/src/targets): the paper's values give the
 // reproduction's own run of the paper's scenario (simulated here from the parameter sets), seed
 // 000's generic target prices exactly what the existing seed-000 tuner (tuning::evaluate) prices
-// and freezes the design layer's controller, frozen files round-trip through the loader, every
-// corner of the parameter box is a controller or a clean refusal, and evaluations do not depend on
-// the thread count.
+// and freezes the design layer's controller. The properties every target shares are checked for
+// all of them in every_tuning_target_test.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -12,7 +11,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "afc/design/gp_robust_fnn_design.hpp"
@@ -298,110 +296,5 @@ TEST(SeedTargets004, PaperValuesReproduceTheBound150Run) {
   // The tanh bound (36): |u_a| <= u_M.
   EXPECT_LE(run.metrics.max_abs_u, 150.0);
 }
-
-// ---------------------------------------------------------------------------------------------
-// Every target of this file.
-
-class Targets000003004 : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(Targets000003004, PaperValuesLieInsideTheBoxAndCaseZeroIsThePapers) {
-  const auto target = make(GetParam());
-  EXPECT_EQ(target->name(), GetParam());
-  const auto parameters = target->parameters();
-  const auto values = target->initial_values();
-  ASSERT_EQ(values.size(), parameters.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    EXPECT_EQ(parameters[i].validate(), "") << parameters[i].name;
-    EXPECT_GE(values[i], parameters[i].lower) << parameters[i].name;
-    EXPECT_LE(values[i], parameters[i].upper) << parameters[i].name;
-  }
-  const auto names = target->case_names();
-  EXPECT_GE(names.size(), 5u);
-  EXPECT_LE(names.size(), 8u);
-  EXPECT_EQ(names[0].rfind("paper", 0), 0u) << names[0];
-  EXPECT_THROW(target->run_case(values, names.size(), false), std::invalid_argument);
-  std::vector<double> short_values(values.begin(), values.end() - 1);
-  EXPECT_THROW(target->run_case(short_values, 0, false), std::invalid_argument);
-  std::vector<double> nan_values = values;
-  nan_values[0] = std::nan("");
-  EXPECT_THROW(target->freeze(nan_values), std::invalid_argument);
-}
-
-TEST_P(Targets000003004, FrozenPaperControllerRoundTripsThroughParse) {
-  const auto target = make(GetParam());
-  const afc::io::FrozenFile frozen = target->freeze(target->initial_values());
-  EXPECT_EQ(frozen.scheme, target->scheme());
-  const std::string text = afc::io::serialise(frozen);
-  const afc::io::FrozenFile parsed = afc::io::parse(text, "frozen");
-  EXPECT_EQ(parsed.scheme, frozen.scheme);
-  EXPECT_EQ(afc::io::serialise(parsed), text);
-}
-
-TEST_P(Targets000003004, EveryCornerOfTheBoxIsAControllerOrACleanRefusal) {
-  const auto target = make(GetParam());
-  const auto parameters = target->parameters();
-  afc::tuning::TargetTuning settings = find_tuning_example(GetParam()).default_settings();
-  settings.threads = 1;
-  const std::size_t dims = parameters.size();
-  ASSERT_LE(dims, 8u);
-  const unsigned corners = 1u << dims;
-  std::vector<afc::tuning::TargetEvaluation> results(corners);
-  std::vector<std::vector<double>> points(corners, std::vector<double>(dims));
-  for (unsigned c = 0; c < corners; ++c) {
-    for (std::size_t i = 0; i < dims; ++i)
-      points[c][i] = (c >> i) & 1u ? parameters[i].upper : parameters[i].lower;
-  }
-  // Two workers (the targets are safe to call concurrently), each its share of the corners.
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < 2; ++w) {
-    pool.emplace_back([&, w] {
-      for (unsigned c = w; c < corners; c += 2)
-        results[c] = afc::tuning::evaluate_target(*target, settings, points[c], true);
-    });
-  }
-  for (auto& t : pool)
-    t.join();
-  for (unsigned c = 0; c < corners; ++c) {
-    const afc::tuning::TargetEvaluation& e = results[c];
-    ASSERT_TRUE(std::isfinite(e.cost)) << "corner " << c;
-    if (!e.valid) {
-      EXPECT_FALSE(e.failure.empty()) << "corner " << c;
-      continue;
-    }
-    EXPECT_TRUE(std::isfinite(e.runs[0].metrics.ise) || e.runs[0].metrics.diverged)
-        << "corner " << c;
-    // A valid controller freezes into a file the loader accepts (certificate recomputed).
-    EXPECT_NO_THROW(afc::io::parse(afc::io::serialise(target->freeze(points[c])), "corner"))
-        << "corner " << c;
-  }
-}
-
-TEST_P(Targets000003004, EvaluationDoesNotDependOnTheThreadCount) {
-  const auto target = make(GetParam());
-  afc::tuning::TargetTuning one = find_tuning_example(GetParam()).default_settings();
-  afc::tuning::TargetTuning two = one;
-  one.threads = 1;
-  two.threads = 2;
-  // A point between the paper's and the centre of the box.
-  std::vector<double> values = target->initial_values();
-  const auto parameters = target->parameters();
-  for (std::size_t i = 0; i < values.size(); ++i)
-    values[i] = parameters[i].from_unit(0.5 * (parameters[i].to_unit(values[i]) + 0.5));
-  const auto a = afc::tuning::evaluate_target(*target, one, values, false);
-  const auto b = afc::tuning::evaluate_target(*target, two, values, false);
-  ASSERT_TRUE(a.valid) << a.failure;
-  ASSERT_TRUE(b.valid) << b.failure;
-  EXPECT_EQ(a.cost, b.cost);
-  ASSERT_EQ(a.case_costs.size(), target->case_names().size());
-  for (std::size_t k = 0; k < a.case_costs.size(); ++k) {
-    EXPECT_EQ(a.case_costs[k], b.case_costs[k]) << "case " << k;
-    EXPECT_EQ(a.runs[k].metrics.ise, b.runs[k].metrics.ise) << "case " << k;
-    EXPECT_EQ(a.runs[k].metrics.max_abs_u, b.runs[k].metrics.max_abs_u) << "case " << k;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Seeds000003004, Targets000003004,
-                         ::testing::Values("seed000_pendulum", "seed003_gyroscope",
-                                           "seed004_two_link_robot"));
 
 }  // namespace

@@ -1,7 +1,6 @@
-// The seed examples' tuning targets (examples/src/targets): the paper's values reproduce the
-// reproduction's own run of the paper's scenario, frozen files round-trip, every corner of the
-// parameter box is a valid controller or a clean refusal, and evaluation does not depend on the
-// thread count.
+// The tuning targets of seeds 001 and 002 (examples/src/targets): the paper's values reproduce the
+// reproduction's own run of the paper's scenario. The properties every target shares are checked
+// for all of them in every_tuning_target_test.cpp.
 #include "afc/examples/tuning_targets.hpp"
 
 #include <gtest/gtest.h>
@@ -95,88 +94,5 @@ TEST(TuningTargets, Seed002PaperValuesReproduceTheAlpha03Run) {
   EXPECT_EQ(run.duration, s.duration);
   expect_same_metrics(run.metrics, reference.metrics);
 }
-
-class EveryTarget : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(EveryTarget, PaperValuesLieInsideTheBoxAndCaseZeroIsThePapers) {
-  const auto target = make(GetParam());
-  const auto parameters = target->parameters();
-  const auto values = target->initial_values();
-  ASSERT_EQ(values.size(), parameters.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    EXPECT_EQ(parameters[i].validate(), "") << parameters[i].name;
-    EXPECT_GE(values[i], parameters[i].lower) << parameters[i].name;
-    EXPECT_LE(values[i], parameters[i].upper) << parameters[i].name;
-  }
-  const auto names = target->case_names();
-  ASSERT_GE(names.size(), 6u);
-  EXPECT_EQ(names[0].rfind("paper", 0), 0u) << names[0];
-  EXPECT_THROW(target->run_case(values, names.size(), false), std::invalid_argument);
-}
-
-TEST_P(EveryTarget, FrozenPaperControllerRoundTripsThroughParse) {
-  const auto target = make(GetParam());
-  const afc::io::FrozenFile frozen = target->freeze(target->initial_values());
-  EXPECT_EQ(frozen.scheme, target->scheme());
-  const std::string text = afc::io::serialise(frozen);
-  const afc::io::FrozenFile parsed = afc::io::parse(text, "frozen");
-  EXPECT_EQ(parsed.scheme, frozen.scheme);
-  EXPECT_EQ(afc::io::serialise(parsed), text);
-}
-
-TEST_P(EveryTarget, EveryCornerOfTheBoxIsAValidControllerOrACleanRefusal) {
-  const auto target = make(GetParam());
-  const auto parameters = target->parameters();
-  afc::tuning::TargetTuning settings = find_tuning_example(GetParam()).default_settings();
-  settings.threads = 1;
-  const std::size_t dims = parameters.size();
-  ASSERT_LE(dims, 10u);
-  int valid = 0;
-  for (unsigned corner = 0; corner < (1u << dims); ++corner) {
-    std::vector<double> values(dims);
-    for (std::size_t i = 0; i < dims; ++i)
-      values[i] = (corner >> i) & 1u ? parameters[i].upper : parameters[i].lower;
-    const afc::tuning::TargetEvaluation e =
-        afc::tuning::evaluate_target(*target, settings, values, /*nominal_only=*/true);
-    ASSERT_TRUE(std::isfinite(e.cost)) << "corner " << corner;
-    if (!e.valid) {
-      EXPECT_FALSE(e.failure.empty()) << "corner " << corner;
-      continue;
-    }
-    ++valid;
-    // A valid controller freezes into a file the loader accepts (certificate recomputed).
-    EXPECT_NO_THROW(afc::io::parse(afc::io::serialise(target->freeze(values)), "corner"))
-        << "corner " << corner;
-  }
-  // The parametrisations make every corner a controller (divergence is priced, not refused).
-  EXPECT_EQ(valid, 1 << dims);
-}
-
-TEST_P(EveryTarget, EvaluationDoesNotDependOnTheThreadCount) {
-  const auto target = make(GetParam());
-  afc::tuning::TargetTuning one = find_tuning_example(GetParam()).default_settings();
-  afc::tuning::TargetTuning two = one;
-  one.threads = 1;
-  two.threads = 2;
-  // A point away from the paper's, so that the check covers more than the start.
-  std::vector<double> values = target->initial_values();
-  const auto parameters = target->parameters();
-  for (std::size_t i = 0; i < values.size(); ++i)
-    values[i] = parameters[i].from_unit(0.5 * (parameters[i].to_unit(values[i]) + 0.5));
-  const auto a = afc::tuning::evaluate_target(*target, one, values, false);
-  const auto b = afc::tuning::evaluate_target(*target, two, values, false);
-  ASSERT_TRUE(a.valid);
-  ASSERT_TRUE(b.valid);
-  EXPECT_EQ(a.cost, b.cost);
-  ASSERT_EQ(a.case_costs.size(), target->case_names().size());
-  for (std::size_t k = 0; k < a.case_costs.size(); ++k) {
-    EXPECT_EQ(a.case_costs[k], b.case_costs[k]) << "case " << k;
-    EXPECT_EQ(a.runs[k].metrics.ise, b.runs[k].metrics.ise) << "case " << k;
-    EXPECT_EQ(a.runs[k].metrics.max_abs_u, b.runs[k].metrics.max_abs_u) << "case " << k;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(SeedExamples, EveryTarget,
-                         ::testing::Values("seed001_two_link_robot", "seed002_pendulum"));
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -29,10 +30,19 @@ std::string quoted(const std::string& text) {
   return nlohmann::json(text).dump();
 }
 
+// A number as a JSON token: exact_number, or a string for the values JSON has no number for.
+std::string logged_number(double value) {
+  if (std::isnan(value))
+    return "\"nan\"";
+  if (std::isinf(value))
+    return value > 0 ? "\"inf\"" : "\"-inf\"";
+  return exact_number(value);
+}
+
 std::string numbers(const std::vector<double>& values) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? "," : "") + exact_number(values[i]);
+    out += (i ? "," : "") + logged_number(values[i]);
   return out + "]";
 }
 
@@ -75,6 +85,14 @@ class LineReader {
     return *it;
   }
   double number(const nlohmann::json& value, const char* key) const {
+    if (value.is_string()) {  // logged_number's non-finite values
+      const std::string text = value.get<std::string>();
+      if (text == "nan")
+        return std::numeric_limits<double>::quiet_NaN();
+      if (text == "inf" || text == "-inf")
+        return text == "inf" ? std::numeric_limits<double>::infinity()
+                             : -std::numeric_limits<double>::infinity();
+    }
     if (!value.is_number())
       fail_here(std::string("'") + key + "' is not a number");
     return value.get<double>();
@@ -101,7 +119,7 @@ class LineReader {
       out.push_back(number(v, key));
     return out;
   }
-  const nlohmann::json& json() const { return json_; }
+  bool has(const char* key) const { return json_.contains(key); }
 
   [[noreturn]] void fail_here(const std::string& reason) const {
     fail(path_, "line " + std::to_string(line_) + ": " + reason);
@@ -150,6 +168,8 @@ CheckpointHeader read_header(const LineReader& r) {
     h.parameters.push_back(t);
     h.initial.push_back(r.number(p["start"], "start"));
   }
+  if (r.has("settings"))
+    h.settings = r.string("settings");
   return h;
 }
 
@@ -164,7 +184,14 @@ CheckpointEntry read_entry(const LineReader& r, std::size_t parameter_count) {
     r.fail_here(std::to_string(e.values.size()) + " values for " + std::to_string(parameter_count) +
                 " parameters");
   }
-  e.cost = r.number("cost");
+  if (r.has("kind")) {
+    e.kind = r.string("kind");
+    if (e.kind.empty())
+      r.fail_here("'kind' is empty");
+    e.outputs = r.numbers("outputs");
+  } else {
+    e.cost = r.number("cost");
+  }
   e.elapsed_seconds = r.number("elapsed");
   return e;
 }
@@ -195,14 +222,19 @@ std::string checkpoint_header_line(const CheckpointHeader& h) {
         << ",\"max\":" << exact_number(p.upper) << ",\"scale\":" << quoted(scale_name(p.scale))
         << ",\"start\":" << exact_number(i < h.initial.size() ? h.initial[i] : 0.0) << "}";
   }
-  out << "]}\n";
+  out << "]";
+  if (!h.settings.empty())
+    out << ",\"settings\":" << quoted(h.settings);
+  out << "}\n";
   return out.str();
 }
 
 std::string checkpoint_entry_line(const CheckpointEntry& e) {
+  const std::string answer =
+      e.kind.empty() ? ",\"cost\":" + logged_number(e.cost)
+                     : ",\"kind\":" + quoted(e.kind) + ",\"outputs\":" + numbers(e.outputs);
   return "{\"evaluation\":" + std::to_string(e.evaluation) + ",\"values\":" + numbers(e.values) +
-         ",\"cost\":" + exact_number(e.cost) + ",\"elapsed\":" + exact_number(e.elapsed_seconds) +
-         "}\n";
+         answer + ",\"elapsed\":" + exact_number(e.elapsed_seconds) + "}\n";
 }
 
 CheckpointLog read_checkpoint(const std::string& path) {
@@ -283,6 +315,8 @@ std::string checkpoint_mismatch(const CheckpointHeader& logged, const Checkpoint
   }
   if (!same_bits(logged.initial, expected.initial))
     return "written for another starting point";
+  if (logged.settings != expected.settings)
+    return "written with other settings (" + logged.settings + ", not " + expected.settings + ")";
   return {};
 }
 

@@ -12,6 +12,7 @@
 #include "afc/design/sim/simulator.hpp"
 #include "afc/runtime/math/companion.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
+#include "afc/tuning/algorithms.hpp"
 #include "afc/tuning/cost_gradient.hpp"
 #include "afc/tuning/ipopt_search.hpp"
 #include "afc/tuning/least_squares_search.hpp"
@@ -182,8 +183,13 @@ double aggregate_costs(const std::vector<double>& costs, Aggregation aggregation
 }
 
 bool is_tuning_algorithm(const std::string& name) {
-  return is_derivative_free_algorithm(name) || name == "ipopt" || name == "ipopt_fd" ||
-         name == "ceres_lm";
+  if (is_derivative_free_algorithm(name))
+    return true;
+  for (const TuningAlgorithm& a : gradient_tuning_algorithms()) {
+    if (a.name == name)
+      return true;
+  }
+  return false;
 }
 
 namespace {

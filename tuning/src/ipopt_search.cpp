@@ -10,6 +10,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "call_log.hpp"
+
 namespace afc::tuning {
 namespace {
 
@@ -437,12 +439,45 @@ void set_option(Ipopt::IpoptApplication& app, const std::string& name, double va
     throw std::logic_error("Ipopt refused option " + name);
 }
 
+// What a checkpoint log of minimize_ipopt is written for: the box, the start and every option that
+// changes the calls Ipopt makes.
+CheckpointHeader checkpoint_header(const std::vector<TunableParameter>& parameters,
+                                   const std::vector<double>& initial, bool exact_gradient,
+                                   const IpoptOptions& o) {
+  CheckpointHeader h;
+  h.source_sha256 = o.checkpoint.source_sha256;
+  h.algorithm = "ipopt";
+  h.seed = 0;  // deterministic
+  h.max_evaluations = o.max_evaluations;
+  h.relative_tolerance = o.tolerance;
+  h.parameters = parameters;
+  h.initial = initial;
+  h.settings = std::string("gradient ") + (exact_gradient ? "given" : "central differences");
+  for (const std::string& s :
+       {detail::setting("max_iterations", o.max_iterations),
+        detail::setting("constraint_tolerance", o.constraint_tolerance),
+        detail::setting("acceptable_tolerance", o.acceptable_tolerance),
+        detail::setting("acceptable_iterations", o.acceptable_iterations),
+        detail::setting("quasi_newton_memory", o.quasi_newton_memory),
+        detail::setting("constraints", static_cast<int>(o.constraints.size()))})
+    h.settings += ", " + s;
+  for (const InequalityConstraint& c : o.constraints)
+    h.settings += std::string(", ") + c.name + (c.gradient ? " (gradient given)" : "");
+  return h;
+}
+
+SearchResult minimize_ipopt_logged(const std::vector<TunableParameter>& parameters,
+                                   const std::vector<double>& initial, const CostFunction& cost,
+                                   const GradientFunction& gradient, const IpoptOptions& options);
+
 }  // namespace
 
 SearchResult minimize_ipopt(const std::vector<TunableParameter>& parameters,
                             const std::vector<double>& initial, const CostFunction& cost,
                             const GradientFunction& gradient, const IpoptOptions& options) {
   validate(parameters, initial, cost, options);
+  if (!options.checkpoint.path.empty())
+    return minimize_ipopt_logged(parameters, initial, cost, gradient, options);
 
   // Created without a console journal, so that nothing can reach stdout even before the
   // print level takes effect; `sb` suppresses the banner.
@@ -471,5 +506,47 @@ SearchResult minimize_ipopt(const std::vector<TunableParameter>& parameters,
   result.stop_reason = problem->budget_used() ? "evaluation budget used" : describe(status);
   return result;
 }
+
+namespace {
+
+// Every call of the cost, the gradient and the constraints through a CallLog: logged, or on
+// resume answered from the log; Ipopt is deterministic given the same answers.
+SearchResult minimize_ipopt_logged(const std::vector<TunableParameter>& parameters,
+                                   const std::vector<double>& initial, const CostFunction& cost,
+                                   const GradientFunction& gradient, const IpoptOptions& options) {
+  detail::CallLog log(options.checkpoint,
+                      checkpoint_header(parameters, initial, bool(gradient), options));
+  const CostFunction logged_cost = [&](const std::vector<double>& v) {
+    return log.cost(v, [&] { return cost(v); });
+  };
+  GradientFunction logged_gradient;
+  if (gradient) {
+    logged_gradient = [&](const std::vector<double>& v) {
+      return log.outputs("gradient", v, [&] { return gradient(v); });
+    };
+  }
+  IpoptOptions logged = options;
+  logged.checkpoint = CheckpointOptions{};
+  for (std::size_t j = 0; j < options.constraints.size(); ++j) {
+    const InequalityConstraint& c = options.constraints[j];
+    const std::string index = std::to_string(j);
+    logged.constraints[j].value = [&log, &c, index](const std::vector<double>& v) {
+      return log.outputs("constraint " + index, v, [&] { return std::vector<double>{c.value(v)}; })
+          .at(0);
+    };
+    if (c.gradient) {
+      logged.constraints[j].gradient = [&log, &c, index](const std::vector<double>& v) {
+        return log.outputs("constraint_gradient " + index, v, [&] { return c.gradient(v); });
+      };
+    }
+  }
+  SearchResult result = minimize_ipopt(parameters, initial, logged_cost, logged_gradient, logged);
+  log.check_log_used_up();
+  result.replayed_evaluations = log.replayed_costs();
+  result.elapsed_seconds = log.elapsed_seconds();
+  return result;
+}
+
+}  // namespace
 
 }  // namespace afc::tuning

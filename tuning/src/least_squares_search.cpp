@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "call_log.hpp"
+
 namespace afc::tuning {
 namespace {
 
@@ -330,6 +332,24 @@ ceres::Solver::Summary solve_with_held(ResidualEvaluator& evaluator,
   return summary;
 }
 
+// What a checkpoint log of minimize_least_squares is written for.
+CheckpointHeader checkpoint_header(const std::vector<TunableParameter>& parameters,
+                                   const std::vector<double>& initial,
+                                   const LeastSquaresOptions& o) {
+  CheckpointHeader h;
+  h.source_sha256 = o.checkpoint.source_sha256;
+  h.algorithm = "ceres_lm";
+  h.seed = 0;  // deterministic
+  h.max_evaluations = o.max_evaluations;
+  h.relative_tolerance = o.function_tolerance;
+  h.parameters = parameters;
+  h.initial = initial;
+  h.settings = detail::setting("max_iterations", o.max_iterations) + ", " +
+               detail::setting("gradient_tolerance", o.gradient_tolerance) + ", " +
+               detail::setting("parameter_tolerance", o.parameter_tolerance);
+  return h;
+}
+
 }  // namespace
 
 SearchResult minimize_least_squares(const std::vector<TunableParameter>& parameters,
@@ -337,6 +357,22 @@ SearchResult minimize_least_squares(const std::vector<TunableParameter>& paramet
                                     const ResidualFunction& residuals,
                                     const LeastSquaresOptions& options) {
   validate(parameters, initial, residuals, options);
+  if (!options.checkpoint.path.empty()) {
+    // Every residual evaluation through the log; Ceres is deterministic given the same residuals.
+    detail::CallLog log(options.checkpoint, checkpoint_header(parameters, initial, options));
+    LeastSquaresOptions unlogged = options;
+    unlogged.checkpoint = CheckpointOptions{};
+    SearchResult result = minimize_least_squares(
+        parameters, initial,
+        [&](const std::vector<double>& v) {
+          return log.outputs("residuals", v, [&] { return residuals(v); });
+        },
+        unlogged);
+    log.check_log_used_up();
+    result.replayed_evaluations = log.replayed_calls();
+    result.elapsed_seconds = log.elapsed_seconds();
+    return result;
+  }
   const std::size_t n = parameters.size();
   std::vector<double> unit(n);
   for (std::size_t i = 0; i < n; ++i)

@@ -16,6 +16,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
+#include "scenario_set_target.hpp"
 #include "targets.hpp"
 
 namespace afc::examples::detail {
@@ -118,73 +119,62 @@ tuning::TuningProblem seed000_problem() {
   return problem;
 }
 
-class PendulumTarget final : public tuning::TuningTarget {
+std::vector<double> seed000_paper_values(const tuning::TuningProblem& problem) {
+  std::vector<double> v;
+  for (const TunableParameter& p : problem.parameters)
+    v.push_back(tuning::tunable_value(problem.spec, p.name));
+  return v;
+}
+
+std::vector<TargetCase> seed000_cases(const tuning::TuningProblem& problem) {
+  std::vector<TargetCase> cases = {
+      {"paper: Ex. 2, r = (pi/30) sin t, d = 0.3 sin 10t, x(0) = (pi/30, 0)", problem.plant,
+       problem.scenario}};
+  for (const tuning::TuningCase& c : problem.variations)
+    cases.push_back({c.name, c.plant, c.scenario});
+  return cases;
+}
+
+class PendulumTarget final : public ScenarioSetTarget {
  public:
-  PendulumTarget() : problem_(seed000_problem()) {}
+  PendulumTarget() : PendulumTarget(seed000_problem()) {}
 
-  std::string name() const override { return "seed000_pendulum"; }
-  std::string scheme() const override { return "gp_robust_fnn"; }
-  std::vector<TunableParameter> parameters() const override { return problem_.parameters; }
-  std::vector<double> initial_values() const override {
-    std::vector<double> v;
-    for (const TunableParameter& p : problem_.parameters)
-      v.push_back(tuning::tunable_value(problem_.spec, p.name));
-    return v;
-  }
-  std::vector<std::string> case_names() const override {
-    std::vector<std::string> names = {
-        "paper: Ex. 2, r = (pi/30) sin t, d = 0.3 sin 10t, x(0) = (pi/30, 0)"};
-    for (const tuning::TuningCase& c : problem_.variations)
-      names.push_back(c.name);
-    return names;
-  }
-
-  tuning::CaseRun run_case(const std::vector<double>& values, std::size_t k,
-                           bool record_trace) const override {
-    if (k > problem_.variations.size())
-      throw std::invalid_argument("case: index out of range");
+ protected:
+  tuning::CaseRun simulate_case(const std::vector<double>& values, const TargetCase& c,
+                                bool record_trace) const override {
     const design::GpRobustFnnDesign d = design_for(values);
     // As tuning::evaluate: the scenario runs at the design's sample time, the nominal trace is
     // recorded with the simulator's default spacing.
-    const design::Plant& plant = k == 0 ? *problem_.plant : *problem_.variations[k - 1].plant;
-    design::Scenario scenario = k == 0 ? problem_.scenario : problem_.variations[k - 1].scenario;
+    design::Scenario scenario = c.scenario;
     scenario.sample_time = d.params.sample_time;
     runtime::GpRobustFnnController<double> controller(d.params);
     design::SimulationOptions options;
     options.record_trace = record_trace;
-    design::SimulationResult r = design::simulate(plant, controller, scenario, options);
-    tuning::CaseRun run;
-    run.metrics = std::move(r.metrics);
-    run.trace = std::move(r.trace);
-    run.duration = scenario.duration;
-    run.sample_time = scenario.sample_time;
-    return run;
+    return case_run(design::simulate(*c.plant, controller, scenario, options), scenario);
   }
 
-  io::FrozenFile freeze(const std::vector<double>& values) const override {
+  io::FrozenFile freeze_controller(const std::vector<double>& values) const override {
     const design::GpRobustFnnDesign d = design_for(values);
     io::FrozenFile f;
     f.scheme = "gp_robust_fnn";
     f.controller = d.params;
     f.certificate = d.certificate;
-    f.provenance["tuning_target"] = name();
     return f;
   }
 
  private:
+  explicit PendulumTarget(const tuning::TuningProblem& problem)
+      : ScenarioSetTarget("seed000_pendulum", "gp_robust_fnn", problem.parameters,
+                          seed000_paper_values(problem), seed000_cases(problem)),
+        spec_(problem.spec),
+        parameters_(problem.parameters) {}
+
   // The spec with `values` in place, designed. A failed design (e.g. a Lyapunov solve that does
   // not certify) is an invalid candidate: std::invalid_argument, as the engine expects.
   design::GpRobustFnnDesign design_for(const std::vector<double>& values) const {
-    if (values.size() != problem_.parameters.size()) {
-      throw std::invalid_argument("values: expected " + std::to_string(problem_.parameters.size()) +
-                                  " entries");
-    }
-    design::GpRobustFnnSpec spec = problem_.spec;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values[i]))
-        throw std::invalid_argument(problem_.parameters[i].name + ": must be finite");
-      tuning::set_tunable(spec, problem_.parameters[i].name, values[i]);
-    }
+    design::GpRobustFnnSpec spec = spec_;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      tuning::set_tunable(spec, parameters_[i].name, values[i]);
     try {
       return design::design_gp_robust_fnn(spec);
     } catch (const std::invalid_argument&) {
@@ -194,28 +184,15 @@ class PendulumTarget final : public tuning::TuningTarget {
     }
   }
 
-  tuning::TuningProblem problem_;
+  design::GpRobustFnnSpec spec_;
+  std::vector<TunableParameter> parameters_;
 };
 
 // The cost of tune.yaml (10^4 ISE + 10^-3 mean u^2) without its b_hat-floor constraint: the
 // paper's values leave b_hat at its floor in most samples, and a comparison with the paper needs
 // the paper's cost to be a price, not a penalty. The same weights price paper and tuned.
 tuning::TargetTuning seed000_settings() {
-  tuning::TargetTuning t;
-  t.weights.ise = 1.0e4;
-  t.weights.effort = 1.0e-3;
-  t.aggregation = tuning::Aggregation::kMean;
-  t.threads = 2;
-  tuning::SearchOptions global;
-  global.algorithm = "GN_CRS2_LM";
-  global.max_evaluations = 200;
-  global.seed = 1;
-  tuning::SearchOptions polish;
-  polish.algorithm = "LN_BOBYQA";
-  polish.max_evaluations = 80;
-  polish.initial_step = 0.05;
-  t.stages = {global, polish};
-  return t;
+  return example_tuning(1.0e4, 1.0e-3, {global_stage(200), local_stage(80, 0.05)});
 }
 
 }  // namespace

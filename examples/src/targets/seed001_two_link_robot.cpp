@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "scenario_set_target.hpp"
 #include "targets.hpp"
 
 namespace afc::examples::detail {
@@ -64,12 +66,6 @@ Eigen::MatrixXd identity2() {
   return Eigen::MatrixXd::Identity(2, 2);
 }
 
-struct ArmCase {
-  std::string name;
-  design::PlanarArmParams arm;
-  design::Scenario scenario;
-};
-
 design::Scenario paper_scenario() {
   design::Scenario s;
   s.duration = 10.0;
@@ -95,10 +91,12 @@ std::vector<design::Signal> disturbances(std::uint64_t seed, double amplitude) {
   return d;
 }
 
-std::vector<ArmCase> arm_cases() {
+std::vector<TargetCase> arm_cases() {
+  using design::PlanarArm;
   const design::PlanarArmParams nominal = design::PlanarArmParams::seed001();
-  std::vector<ArmCase> cases;
-  cases.push_back({"paper: Ex. 2, r = sin t, x(0) = 0", nominal, paper_scenario()});
+  std::vector<TargetCase> cases;
+  cases.push_back(
+      make_case<PlanarArm>("paper: Ex. 2, r = sin t, x(0) = 0", nominal, paper_scenario()));
   design::PlanarArmParams heavy = nominal, light = nominal, longer = nominal;
   heavy.me *= 1.2;
   heavy.m1 *= 1.2;
@@ -106,134 +104,66 @@ std::vector<ArmCase> arm_cases() {
   light.m1 *= 0.8;
   longer.l1 *= 1.2;
   longer.lce *= 1.2;
-  cases.push_back({"masses +20 %", heavy, paper_scenario()});
-  cases.push_back({"masses -20 %", light, paper_scenario()});
-  cases.push_back({"lengths l1, lce +20 %", longer, paper_scenario()});
-  ArmCase offset{"x(0) = (0.3, 0, -0.3, 0)", nominal, paper_scenario()};
-  offset.scenario.initial_state = Eigen::Vector4d(0.3, 0.0, -0.3, 0.0);
-  cases.push_back(offset);
+  cases.push_back(make_case<PlanarArm>("masses +20 %", heavy, paper_scenario()));
+  cases.push_back(make_case<PlanarArm>("masses -20 %", light, paper_scenario()));
+  cases.push_back(make_case<PlanarArm>("lengths l1, lce +20 %", longer, paper_scenario()));
+  design::Scenario offset = paper_scenario();
+  offset.initial_state = Eigen::Vector4d(0.3, 0.0, -0.3, 0.0);
+  cases.push_back(make_case<PlanarArm>("x(0) = (0.3, 0, -0.3, 0)", nominal, offset));
   for (std::uint64_t seed : {11u, 21u}) {
-    ArmCase noisy{"uniform disturbance +-0.5, seed " + std::to_string(seed), nominal,
-                  paper_scenario()};
-    noisy.scenario.disturbances = disturbances(seed, 0.5);
-    cases.push_back(noisy);
+    design::Scenario noisy = paper_scenario();
+    noisy.disturbances = disturbances(seed, 0.5);
+    cases.push_back(make_case<PlanarArm>("uniform disturbance +-0.5, seed " + std::to_string(seed),
+                                         nominal, noisy));
   }
   return cases;
 }
 
-class TwoLinkRobotTarget final : public tuning::TuningTarget {
- public:
-  TwoLinkRobotTarget() : cases_(arm_cases()) {
-    for (const ArmCase& c : cases_)
-      plants_.emplace_back(c.arm);
-  }
+std::vector<double> seed001_paper_values() {
+  std::vector<double> v(kCount);
+  v[kControllerPole] = 13.0;
+  v[kObserverPole] = 40.0;
+  v[kGammaF] = 10.0;
+  v[kGammaG] = 10.0;
+  v[kGammaBounds] = 0.1;
+  v[kNarrowWidth] = 0.4;
+  v[kWidthRatio] = 2.0;
+  v[kSmoothing] = 0.0;
+  return v;
+}
 
-  std::string name() const override { return "seed001_two_link_robot"; }
-  std::string scheme() const override { return "observer_it2_fnn"; }
-  std::vector<TunableParameter> parameters() const override { return seed001_parameters(); }
-  std::vector<double> initial_values() const override {
-    std::vector<double> v(kCount);
-    v[kControllerPole] = 13.0;
-    v[kObserverPole] = 40.0;
-    v[kGammaF] = 10.0;
-    v[kGammaG] = 10.0;
-    v[kGammaBounds] = 0.1;
-    v[kNarrowWidth] = 0.4;
-    v[kWidthRatio] = 2.0;
-    v[kSmoothing] = 0.0;
-    return v;
-  }
-  std::vector<std::string> case_names() const override {
-    std::vector<std::string> names;
-    for (const ArmCase& c : cases_)
-      names.push_back(c.name);
-    return names;
-  }
+// P_c, P_o for Q_c = Q_o = I, as seed001_lyapunov does for the paper's gains.
+void solve_certificate(runtime::ObserverIt2FnnParams& p) {
+  Eigen::MatrixXd ac = Eigen::MatrixXd::Zero(2, 2), ao = Eigen::MatrixXd::Zero(2, 2);
+  ac(0, 1) = ao(0, 1) = 1.0;
+  ac.row(1) = -p.kc.transpose();
+  ao.col(0) = -p.ko;
+  const design::LyapunovResult pc = design::solve_continuous_lyapunov(ac, identity2());
+  const design::LyapunovResult po = design::solve_continuous_lyapunov(ao, identity2());
+  if (!pc.ok() || !po.ok())
+    throw std::invalid_argument("controller: Lyapunov solve failed: " + pc.reason + po.reason);
+  p.pc = pc.x;
+  p.po = po.x;
+}
 
-  tuning::CaseRun run_case(const std::vector<double>& values, std::size_t k,
-                           bool record_trace) const override {
-    if (k >= cases_.size())
-      throw std::invalid_argument("case: index out of range");
-    runtime::ObserverIt2FnnController<double> controller(controller_params(values));
-    design::SimulationOptions o;
-    o.record_trace = record_trace;
-    o.trace_every = 10;
-    design::SimulationResult r = design::simulate(plants_[k], controller, cases_[k].scenario, o);
-    tuning::CaseRun run;
-    run.metrics = std::move(r.metrics);
-    run.trace = std::move(r.trace);
-    run.duration = cases_[k].scenario.duration;
-    run.sample_time = cases_[k].scenario.sample_time;
-    return run;
-  }
-
-  io::FrozenFile freeze(const std::vector<double>& values) const override {
-    io::FrozenFile f = io::freeze(controller_params(values), identity2(), identity2());
-    f.provenance["tuning_target"] = name();
-    return f;
-  }
-
-  /// The paper's controller (seed001_example2_params) with the tunables of `values` in place.
-  static runtime::ObserverIt2FnnParams controller_params(const std::vector<double>& v) {
-    if (v.size() != kCount)
-      throw std::invalid_argument("values: expected " + std::to_string(kCount) + " entries");
-    for (double x : v) {
-      if (!std::isfinite(x))
-        throw std::invalid_argument("values: must be finite");
-    }
-    const double narrow = v[kNarrowWidth], wide = v[kNarrowWidth] * v[kWidthRatio];
-    if (!(narrow > 0.0) || !(v[kWidthRatio] >= 1.0))
-      throw std::invalid_argument("narrow_width: needs narrow > 0 and width_ratio >= 1");
-    if (!(v[kControllerPole] > 0.0) || !(v[kObserverPole] > 0.0))
-      throw std::invalid_argument("controller_pole: pole rates must be > 0");
-    runtime::ObserverIt2FnnParams p = seed001_example2_params(3, narrow, wide);
-    p.kc = design::companion_gains_repeated_pole(2, v[kControllerPole]);
-    p.ko = design::companion_gains_repeated_pole(2, v[kObserverPole]).reverse();
-    p.gamma_f = v[kGammaF];
-    p.gamma_g = v[kGammaG];
-    p.gamma_ef = p.gamma_eg = p.gamma_d = v[kGammaBounds];
-    if (!(v[kSmoothing] >= 0.0))
-      throw std::invalid_argument("compensator_layer: must be >= 0");
-    p.smoothing = v[kSmoothing];
-    solve_certificate(p);
-    return p;
-  }
-
- private:
-  // P_c, P_o for Q_c = Q_o = I, as seed001_lyapunov does for the paper's gains.
-  static void solve_certificate(runtime::ObserverIt2FnnParams& p) {
-    Eigen::MatrixXd ac = Eigen::MatrixXd::Zero(2, 2), ao = Eigen::MatrixXd::Zero(2, 2);
-    ac(0, 1) = ao(0, 1) = 1.0;
-    ac.row(1) = -p.kc.transpose();
-    ao.col(0) = -p.ko;
-    const design::LyapunovResult pc = design::solve_continuous_lyapunov(ac, identity2());
-    const design::LyapunovResult po = design::solve_continuous_lyapunov(ao, identity2());
-    if (!pc.ok() || !po.ok())
-      throw std::invalid_argument("controller: Lyapunov solve failed: " + pc.reason + po.reason);
-    p.pc = pc.x;
-    p.po = po.x;
-  }
-
-  std::vector<ArmCase> cases_;
-  std::vector<design::PlanarArm> plants_;
-};
-
-tuning::TargetTuning seed001_settings() {
-  tuning::TargetTuning t;
-  t.weights.ise = 1.0;
-  t.weights.effort = 0.0;
-  t.aggregation = tuning::Aggregation::kMean;
-  t.threads = 2;
-  tuning::SearchOptions global;
-  global.algorithm = "GN_CRS2_LM";
-  global.max_evaluations = 300;
-  global.seed = 1;
-  tuning::SearchOptions polish;
-  polish.algorithm = "LN_BOBYQA";
-  polish.max_evaluations = 120;
-  polish.initial_step = 0.05;
-  t.stages = {global, polish};
-  return t;
+/// The paper's controller (seed001_example2_params) with the tunables of `v` in place.
+runtime::ObserverIt2FnnParams seed001_controller(const std::vector<double>& v) {
+  const double narrow = v[kNarrowWidth], wide = v[kNarrowWidth] * v[kWidthRatio];
+  if (!(narrow > 0.0) || !(v[kWidthRatio] >= 1.0))
+    throw std::invalid_argument("narrow_width: needs narrow > 0 and width_ratio >= 1");
+  if (!(v[kControllerPole] > 0.0) || !(v[kObserverPole] > 0.0))
+    throw std::invalid_argument("controller_pole: pole rates must be > 0");
+  runtime::ObserverIt2FnnParams p = seed001_example2_params(3, narrow, wide);
+  p.kc = design::companion_gains_repeated_pole(2, v[kControllerPole]);
+  p.ko = design::companion_gains_repeated_pole(2, v[kObserverPole]).reverse();
+  p.gamma_f = v[kGammaF];
+  p.gamma_g = v[kGammaG];
+  p.gamma_ef = p.gamma_eg = p.gamma_d = v[kGammaBounds];
+  if (!(v[kSmoothing] >= 0.0))
+    throw std::invalid_argument("compensator_layer: must be >= 0");
+  p.smoothing = v[kSmoothing];
+  solve_certificate(p);
+  return p;
 }
 
 }  // namespace
@@ -243,8 +173,19 @@ TuningExample seed001_two_link_robot_tuning() {
           "two-link arm, observer + ST2FNN estimates of f and g + robust compensator; tunes the "
           "controller and observer pole rates, the learning rates, the interval-set widths and the "
           "compensator's boundary layer",
-          [] { return std::unique_ptr<tuning::TuningTarget>(new TwoLinkRobotTarget()); },
-          seed001_settings};
+          [] {
+            return std::unique_ptr<tuning::TuningTarget>(
+                new SchemeTarget<runtime::ObserverIt2FnnController<double>,
+                                 runtime::ObserverIt2FnnParams>(
+                    "seed001_two_link_robot", "observer_it2_fnn", seed001_parameters(),
+                    seed001_paper_values(), arm_cases(), seed001_controller, /*trace_every=*/10,
+                    [](const runtime::ObserverIt2FnnParams& p) {
+                      return io::freeze(p, identity2(), identity2());
+                    }));
+          },
+          [] {
+            return example_tuning(1.0, 0.0, {global_stage(300), local_stage(120, 0.05)});
+          }};
 }
 
 }  // namespace afc::examples::detail

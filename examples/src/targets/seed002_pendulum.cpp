@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "scenario_set_target.hpp"
 #include "targets.hpp"
 
 namespace afc::examples::detail {
@@ -50,12 +52,6 @@ std::vector<TunableParameter> seed002_parameters() {
   return p;
 }
 
-struct PendulumCase {
-  std::string name;
-  design::InvertedPendulumParams pendulum;
-  design::Scenario scenario;
-};
-
 design::Signal uniform_disturbance(std::uint64_t seed) {
   design::Signal noise;
   noise.shape = design::Signal::Shape::kUniform;
@@ -78,130 +74,66 @@ design::Scenario paper_scenario() {
   return s;
 }
 
-std::vector<PendulumCase> pendulum_cases() {
+std::vector<TargetCase> pendulum_cases() {
+  using design::InvertedPendulum;
   const design::InvertedPendulumParams nominal{};
-  std::vector<PendulumCase> cases;
-  cases.push_back(
-      {"paper: Ex. 1 case 1, alpha = 0.3, x(0) = (0.2, 0), seed 1", nominal, paper_scenario()});
+  std::vector<TargetCase> cases;
+  cases.push_back(make_case<InvertedPendulum>(
+      "paper: Ex. 1 case 1, alpha = 0.3, x(0) = (0.2, 0), seed 1", nominal, paper_scenario()));
   design::InvertedPendulumParams heavy = nominal, light = nominal, cart = nominal;
   heavy.pole_mass *= 1.2;
   heavy.half_length *= 1.2;
   light.pole_mass *= 0.8;
   light.half_length *= 0.8;
   cart.cart_mass *= 1.2;
-  cases.push_back({"pole mass and length +20 %", heavy, paper_scenario()});
-  cases.push_back({"pole mass and length -20 %", light, paper_scenario()});
-  cases.push_back({"cart mass +20 %", cart, paper_scenario()});
-  PendulumCase other{"x(0) = (-0.2, 0.3)", nominal, paper_scenario()};
-  other.scenario.initial_state = Eigen::Vector2d(-0.2, 0.3);
-  cases.push_back(other);
+  cases.push_back(
+      make_case<InvertedPendulum>("pole mass and length +20 %", heavy, paper_scenario()));
+  cases.push_back(
+      make_case<InvertedPendulum>("pole mass and length -20 %", light, paper_scenario()));
+  cases.push_back(make_case<InvertedPendulum>("cart mass +20 %", cart, paper_scenario()));
+  design::Scenario other = paper_scenario();
+  other.initial_state = Eigen::Vector2d(-0.2, 0.3);
+  cases.push_back(make_case<InvertedPendulum>("x(0) = (-0.2, 0.3)", nominal, other));
   for (std::uint64_t seed : {2u, 3u}) {
-    PendulumCase noisy{"disturbance seed " + std::to_string(seed), nominal, paper_scenario()};
-    noisy.scenario.disturbances = {uniform_disturbance(seed)};
-    cases.push_back(noisy);
+    design::Scenario noisy = paper_scenario();
+    noisy.disturbances = {uniform_disturbance(seed)};
+    cases.push_back(
+        make_case<InvertedPendulum>("disturbance seed " + std::to_string(seed), nominal, noisy));
   }
   return cases;
 }
 
-class PendulumTarget final : public tuning::TuningTarget {
- public:
-  PendulumTarget() : cases_(pendulum_cases()) {
-    for (const PendulumCase& c : cases_)
-      plants_.emplace_back(c.pendulum);
-  }
+std::vector<double> seed002_paper_values() {
+  std::vector<double> v(kCount);
+  v[kControllerPole] = 12.0;
+  v[kObserverPole] = 30.0;
+  v[kAlpha] = 0.3;
+  v[kGammaIndirect] = 5.0;
+  v[kGammaDirect] = 5.0;
+  v[kRho] = 20.0;
+  v[kVarpi] = 0.05;
+  v[kWidthScale] = 1.0;
+  return v;
+}
 
-  std::string name() const override { return "seed002_pendulum"; }
-  std::string scheme() const override { return "hybrid_petri_fnn"; }
-  std::vector<TunableParameter> parameters() const override { return seed002_parameters(); }
-  std::vector<double> initial_values() const override {
-    std::vector<double> v(kCount);
-    v[kControllerPole] = 12.0;
-    v[kObserverPole] = 30.0;
-    v[kAlpha] = 0.3;
-    v[kGammaIndirect] = 5.0;
-    v[kGammaDirect] = 5.0;
-    v[kRho] = 20.0;
-    v[kVarpi] = 0.05;
-    v[kWidthScale] = 1.0;
-    return v;
+/// The paper's controller (seed002_case1_params) with the tunables of `v` in place.
+runtime::HybridPetriFnnParams seed002_controller(const std::vector<double>& v) {
+  if (!(v[kControllerPole] > 0.0) || !(v[kObserverPole] > 0.0))
+    throw std::invalid_argument("controller_pole: pole rates must be > 0");
+  if (!(v[kWidthScale] > 0.0))
+    throw std::invalid_argument("width_scale: must be > 0");
+  runtime::HybridPetriFnnParams p = seed002_case1_params(v[kAlpha]);
+  p.kc = design::companion_gains_repeated_pole(2, v[kControllerPole]);
+  p.ko = design::companion_gains_repeated_pole(2, v[kObserverPole]).reverse();
+  p.gamma_f = p.gamma_g = v[kGammaIndirect];
+  p.gamma_d = v[kGammaDirect];
+  p.rho.setConstant(v[kRho]);
+  p.varpi.setConstant(v[kVarpi]);
+  for (runtime::InputPartition& part : p.partitions) {
+    for (double& w : part.widths)
+      w *= v[kWidthScale];
   }
-  std::vector<std::string> case_names() const override {
-    std::vector<std::string> names;
-    for (const PendulumCase& c : cases_)
-      names.push_back(c.name);
-    return names;
-  }
-
-  tuning::CaseRun run_case(const std::vector<double>& values, std::size_t k,
-                           bool record_trace) const override {
-    if (k >= cases_.size())
-      throw std::invalid_argument("case: index out of range");
-    runtime::HybridPetriFnnController<double> controller(controller_params(values));
-    design::SimulationOptions o;
-    o.record_trace = record_trace;
-    o.trace_every = 10;
-    design::SimulationResult r = design::simulate(plants_[k], controller, cases_[k].scenario, o);
-    tuning::CaseRun run;
-    run.metrics = std::move(r.metrics);
-    run.trace = std::move(r.trace);
-    run.duration = cases_[k].scenario.duration;
-    run.sample_time = cases_[k].scenario.sample_time;
-    return run;
-  }
-
-  io::FrozenFile freeze(const std::vector<double>& values) const override {
-    io::FrozenFile f = io::freeze(controller_params(values));
-    f.provenance["tuning_target"] = name();
-    return f;
-  }
-
-  /// The paper's controller (seed002_case1_params) with the tunables of `values` in place.
-  static runtime::HybridPetriFnnParams controller_params(const std::vector<double>& v) {
-    if (v.size() != kCount)
-      throw std::invalid_argument("values: expected " + std::to_string(kCount) + " entries");
-    for (double x : v) {
-      if (!std::isfinite(x))
-        throw std::invalid_argument("values: must be finite");
-    }
-    if (!(v[kControllerPole] > 0.0) || !(v[kObserverPole] > 0.0))
-      throw std::invalid_argument("controller_pole: pole rates must be > 0");
-    if (!(v[kWidthScale] > 0.0))
-      throw std::invalid_argument("width_scale: must be > 0");
-    runtime::HybridPetriFnnParams p = seed002_case1_params(v[kAlpha]);
-    p.kc = design::companion_gains_repeated_pole(2, v[kControllerPole]);
-    p.ko = design::companion_gains_repeated_pole(2, v[kObserverPole]).reverse();
-    p.gamma_f = p.gamma_g = v[kGammaIndirect];
-    p.gamma_d = v[kGammaDirect];
-    p.rho.setConstant(v[kRho]);
-    p.varpi.setConstant(v[kVarpi]);
-    for (runtime::InputPartition& part : p.partitions) {
-      for (double& w : part.widths)
-        w *= v[kWidthScale];
-    }
-    return p;
-  }
-
- private:
-  std::vector<PendulumCase> cases_;
-  std::vector<design::InvertedPendulum> plants_;
-};
-
-tuning::TargetTuning seed002_settings() {
-  tuning::TargetTuning t;
-  t.weights.ise = 1.0;
-  t.weights.effort = 0.0;
-  t.aggregation = tuning::Aggregation::kMean;
-  t.threads = 2;
-  tuning::SearchOptions global;
-  global.algorithm = "GN_CRS2_LM";
-  global.max_evaluations = 300;
-  global.seed = 1;
-  tuning::SearchOptions polish;
-  polish.algorithm = "LN_BOBYQA";
-  polish.max_evaluations = 120;
-  polish.initial_step = 0.05;
-  t.stages = {global, polish};
-  return t;
+  return p;
 }
 
 }  // namespace
@@ -211,8 +143,17 @@ TuningExample seed002_pendulum_tuning() {
           "inverted pendulum, hybrid direct/indirect Petri FNN with a state observer; tunes the "
           "controller and observer pole rates, alpha, the learning rates, rho, varpi and the "
           "membership widths",
-          [] { return std::unique_ptr<tuning::TuningTarget>(new PendulumTarget()); },
-          seed002_settings};
+          [] {
+            return std::unique_ptr<tuning::TuningTarget>(
+                new SchemeTarget<runtime::HybridPetriFnnController<double>,
+                                 runtime::HybridPetriFnnParams>(
+                    "seed002_pendulum", "hybrid_petri_fnn", seed002_parameters(),
+                    seed002_paper_values(), pendulum_cases(), seed002_controller,
+                    /*trace_every=*/10));
+          },
+          [] {
+            return example_tuning(1.0, 0.0, {global_stage(300), local_stage(120, 0.05)});
+          }};
 }
 
 }  // namespace afc::examples::detail

@@ -28,6 +28,7 @@
 #include "afc/design/plants/gyroscope.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "scenario_set_target.hpp"
 #include "targets.hpp"
 
 namespace afc::examples::detail {
@@ -67,12 +68,6 @@ std::vector<TunableParameter> seed003_parameters() {
   return p;
 }
 
-struct GyroscopeCase {
-  std::string name;
-  design::GyroscopeParams plant;
-  design::Scenario scenario;
-};
-
 // The reproduction's scenario: zero state and history, r_m = 125 (psi_m -> 1), w = 2 sin t.
 design::Scenario paper_scenario() {
   design::Scenario s;
@@ -86,24 +81,26 @@ design::Scenario paper_scenario() {
   return s;
 }
 
-std::vector<GyroscopeCase> gyroscope_cases() {
+std::vector<TargetCase> gyroscope_cases() {
+  using design::GyroscopeSurrogate;
   const design::GyroscopeParams nominal{};
-  std::vector<GyroscopeCase> cases;
-  cases.push_back({"paper: Fig. 4, rho = 0.1 with FN (55), unit step, h = 0.02 s, w = 2 sin t",
-                   nominal, paper_scenario()});
+  std::vector<TargetCase> cases;
+  cases.push_back(make_case<GyroscopeSurrogate>(
+      "paper: Fig. 4, rho = 0.1 with FN (55), unit step, h = 0.02 s, w = 2 sin t", nominal,
+      paper_scenario()));
   design::GyroscopeParams heavy = nominal, light = nominal, late = nominal;
   heavy.j *= 1.2;  // B_hat = 1 stays the controller's nominal input gain
   light.j *= 0.8;
   late.delay *= 2.0;
-  cases.push_back({"inertia J x1.2", heavy, paper_scenario()});
-  cases.push_back({"inertia J x0.8", light, paper_scenario()});
-  cases.push_back({"delay h = 0.04 s", late, paper_scenario()});
-  GyroscopeCase half{"step of 0.5 (r_m = 62.5)", nominal, paper_scenario()};
-  half.scenario.references[0].offset = 62.5;
-  cases.push_back(half);
-  GyroscopeCase shaken{"w = 3 sin 2t", nominal, paper_scenario()};
-  shaken.scenario.disturbances = {design::Signal{design::Signal::Shape::kSine, 3.0, 2.0, 0.0, 0.0}};
-  cases.push_back(shaken);
+  cases.push_back(make_case<GyroscopeSurrogate>("inertia J x1.2", heavy, paper_scenario()));
+  cases.push_back(make_case<GyroscopeSurrogate>("inertia J x0.8", light, paper_scenario()));
+  cases.push_back(make_case<GyroscopeSurrogate>("delay h = 0.04 s", late, paper_scenario()));
+  design::Scenario half = paper_scenario();
+  half.references[0].offset = 62.5;
+  cases.push_back(make_case<GyroscopeSurrogate>("step of 0.5 (r_m = 62.5)", nominal, half));
+  design::Scenario shaken = paper_scenario();
+  shaken.disturbances = {design::Signal{design::Signal::Shape::kSine, 3.0, 2.0, 0.0, 0.0}};
+  cases.push_back(make_case<GyroscopeSurrogate>("w = 3 sin 2t", nominal, shaken));
   return cases;
 }
 
@@ -145,89 +142,61 @@ class PsiErrorMeter {
   double ise_ = 0.0, iae_ = 0.0, itae_ = 0.0, steady_state_ = 0.0;
 };
 
-class GyroscopeTarget final : public tuning::TuningTarget {
+std::vector<double> seed003_paper_values() {
+  std::vector<double> v(kCount);
+  v[kDoublePole] = 5.0;
+  v[kRealPole] = 5.0;
+  v[kRho] = kPaperRho;
+  v[kInitialWeight] = 10.0;
+  v[kInitialGain] = 1.0;
+  return v;
+}
+
+/// The paper's controller (seed003_params, seed003_fuzzy_neural) with `v` in place.
+runtime::HInfinityTrackingParams seed003_controller(const std::vector<double>& v) {
+  if (!(v[kDoublePole] > 0.0) || !(v[kRealPole] > 0.0))
+    throw std::invalid_argument("double_pole: pole rates must be > 0");
+  runtime::HInfinityTrackingParams p = seed003_params(v[kRho], kSampleTime);
+  p.fuzzy_neural = seed003_fuzzy_neural(runtime::FuzzyNeuralLaw::kComposite);
+  // (s + a)^2 (s + b) = s^3 + (2a + b) s^2 + (a^2 + 2ab) s + a^2 b on [e_theta', e_theta, e_psi].
+  const double a = v[kDoublePole], b = v[kRealPole];
+  p.feedback = Eigen::Vector3d(2.0 * a + b, a * a + 2.0 * a * b, a * a * b);
+  const Eigen::Matrix3d lambda =
+      (Eigen::Matrix3d() << -p.feedback[0], -p.feedback[1], -p.feedback[2], 1, 0, 0, 0, 1, 0)
+          .finished();
+  const design::LyapunovResult lyap =
+      design::solve_continuous_lyapunov(lambda, Eigen::Matrix3d::Identity());
+  if (!lyap.ok())
+    throw std::invalid_argument("double_pole: " + lyap.reason);
+  p.bt_p = (Eigen::RowVector3d(1, 0, 1) * lyap.x).transpose();  // B = [1 0 1]^T
+  p.fuzzy_neural.initial_weight = v[kInitialWeight];
+  p.fuzzy_neural.initial_gain = v[kInitialGain];
+  runtime::HInfinityTrackingController::validate(p);
+  return p;
+}
+
+// The scheme target with the tracking figures of psi - psi_m (PsiErrorMeter) in place of the
+// simulator's.
+class GyroscopeTarget final : public ScenarioSetTarget {
  public:
-  GyroscopeTarget() : cases_(gyroscope_cases()) {
-    for (const GyroscopeCase& c : cases_)
-      plants_.emplace_back(c.plant);
-  }
+  GyroscopeTarget()
+      : ScenarioSetTarget("seed003_gyroscope", "hinf_tracking", seed003_parameters(),
+                          seed003_paper_values(), gyroscope_cases()) {}
 
-  std::string name() const override { return "seed003_gyroscope"; }
-  std::string scheme() const override { return "hinf_tracking"; }
-  std::vector<TunableParameter> parameters() const override { return seed003_parameters(); }
-  std::vector<double> initial_values() const override {
-    std::vector<double> v(kCount);
-    v[kDoublePole] = 5.0;
-    v[kRealPole] = 5.0;
-    v[kRho] = kPaperRho;
-    v[kInitialWeight] = 10.0;
-    v[kInitialGain] = 1.0;
-    return v;
-  }
-  std::vector<std::string> case_names() const override {
-    std::vector<std::string> names;
-    for (const GyroscopeCase& c : cases_)
-      names.push_back(c.name);
-    return names;
-  }
-
-  tuning::CaseRun run_case(const std::vector<double>& values, std::size_t k,
-                           bool record_trace) const override {
-    if (k >= cases_.size())
-      throw std::invalid_argument("case: index out of range");
-    runtime::HInfinityTrackingController controller(controller_params(values));
+ protected:
+  tuning::CaseRun simulate_case(const std::vector<double>& values, const TargetCase& c,
+                                bool record_trace) const override {
+    runtime::HInfinityTrackingController controller(seed003_controller(values));
     PsiErrorMeter meter(controller, kSampleTime);
     design::SimulationOptions o;
     o.record_trace = record_trace;
-    design::SimulationResult r = design::simulate(plants_[k], meter, cases_[k].scenario, o);
-    tuning::CaseRun run;
-    run.metrics = std::move(r.metrics);
+    tuning::CaseRun run = case_run(design::simulate(*c.plant, meter, c.scenario, o), c.scenario);
     meter.write_to(run.metrics);
-    run.trace = std::move(r.trace);
-    run.duration = cases_[k].scenario.duration;
-    run.sample_time = cases_[k].scenario.sample_time;
     return run;
   }
-
-  io::FrozenFile freeze(const std::vector<double>& values) const override {
-    io::FrozenFile f = io::freeze(controller_params(values));
-    f.provenance["tuning_target"] = name();
-    return f;
+  io::FrozenFile freeze_controller(const std::vector<double>& values) const override {
+    return io::freeze(seed003_controller(values));
   }
-
-  /// The paper's controller (seed003_params, seed003_fuzzy_neural) with `values` in place.
-  static runtime::HInfinityTrackingParams controller_params(const std::vector<double>& v) {
-    if (v.size() != kCount)
-      throw std::invalid_argument("values: expected " + std::to_string(kCount) + " entries");
-    const std::vector<TunableParameter> names = seed003_parameters();
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!std::isfinite(v[i]))
-        throw std::invalid_argument(names[i].name + ": must be finite");
-    }
-    if (!(v[kDoublePole] > 0.0) || !(v[kRealPole] > 0.0))
-      throw std::invalid_argument("double_pole: pole rates must be > 0");
-    runtime::HInfinityTrackingParams p = seed003_params(v[kRho], kSampleTime);
-    p.fuzzy_neural = seed003_fuzzy_neural(runtime::FuzzyNeuralLaw::kComposite);
-    // (s + a)^2 (s + b) = s^3 + (2a + b) s^2 + (a^2 + 2ab) s + a^2 b on [e_theta', e_theta, e_psi].
-    const double a = v[kDoublePole], b = v[kRealPole];
-    p.feedback = Eigen::Vector3d(2.0 * a + b, a * a + 2.0 * a * b, a * a * b);
-    const Eigen::Matrix3d lambda =
-        (Eigen::Matrix3d() << -p.feedback[0], -p.feedback[1], -p.feedback[2], 1, 0, 0, 0, 1, 0)
-            .finished();
-    const design::LyapunovResult lyap =
-        design::solve_continuous_lyapunov(lambda, Eigen::Matrix3d::Identity());
-    if (!lyap.ok())
-      throw std::invalid_argument("double_pole: " + lyap.reason);
-    p.bt_p = (Eigen::RowVector3d(1, 0, 1) * lyap.x).transpose();  // B = [1 0 1]^T
-    p.fuzzy_neural.initial_weight = v[kInitialWeight];
-    p.fuzzy_neural.initial_gain = v[kInitialGain];
-    runtime::HInfinityTrackingController::validate(p);
-    return p;
-  }
-
- private:
-  std::vector<GyroscopeCase> cases_;
-  std::vector<design::GyroscopeSurrogate> plants_;
 };
 
 // ISE of psi - psi_m plus a small effort weight: the paper's peak |tau| is theta_m''(0) = 125 at
@@ -236,17 +205,7 @@ class GyroscopeTarget final : public tuning::TuningTarget {
 // paper's cost). One local search: at ~3 s an evaluation a global stage's population (10 (n + 1)
 // points for CRS2) would use the whole budget before it started to converge.
 tuning::TargetTuning seed003_settings() {
-  tuning::TargetTuning t;
-  t.weights.ise = 1.0e4;
-  t.weights.effort = 1.0e-3;
-  t.aggregation = tuning::Aggregation::kMean;
-  t.threads = 2;
-  tuning::SearchOptions local;
-  local.algorithm = "LN_BOBYQA";
-  local.max_evaluations = 45;
-  local.initial_step = 0.2;
-  t.stages = {local};
-  return t;
+  return example_tuning(1.0e4, 1.0e-3, {local_stage(45, 0.2)});
 }
 
 }  // namespace

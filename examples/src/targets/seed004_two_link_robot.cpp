@@ -19,6 +19,7 @@
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "scenario_set_target.hpp"
 #include "targets.hpp"
 
 namespace afc::examples::detail {
@@ -56,12 +57,6 @@ std::vector<TunableParameter> seed004_parameters() {
   return p;
 }
 
-struct ArmCase {
-  std::string name;
-  design::PlanarArmParams arm;
-  design::Scenario scenario;
-};
-
 // The reproduction's paper_scenario().
 design::Scenario paper_scenario() {
   design::Scenario s;
@@ -75,131 +70,73 @@ design::Scenario paper_scenario() {
   return s;
 }
 
-std::vector<ArmCase> arm_cases() {
+std::vector<TargetCase> arm_cases() {
+  using design::PlanarArm;
   const design::PlanarArmParams nominal = design::PlanarArmParams::seed004();
-  std::vector<ArmCase> cases;
-  cases.push_back(
-      {"paper: Sec. IV-B, u_M = 150, y_d = sin t, q(0) = (0.5, 0.25)", nominal, paper_scenario()});
+  std::vector<TargetCase> cases;
+  cases.push_back(make_case<PlanarArm>(
+      "paper: Sec. IV-B, u_M = 150, y_d = sin t, q(0) = (0.5, 0.25)", nominal, paper_scenario()));
   design::PlanarArmParams heavy = nominal, light = nominal;
   heavy.me *= 1.2;
   light.me *= 0.8;
-  cases.push_back({"end-effector mass m_e x1.2", heavy, paper_scenario()});
-  cases.push_back({"end-effector mass m_e x0.8", light, paper_scenario()});
-  cases.push_back(
-      {"l_ce = 0.6 (Slotine and Li's arm)", design::PlanarArmParams::seed001(), paper_scenario()});
-  ArmCase start{"q(0) = (-0.5, -0.25)", nominal, paper_scenario()};
-  start.scenario.initial_state = Eigen::Vector4d(-0.5, 0, -0.25, 0);
-  cases.push_back(start);
-  ArmCase shaken{"torque disturbance 2 sin 3t on both joints", nominal, paper_scenario()};
+  cases.push_back(make_case<PlanarArm>("end-effector mass m_e x1.2", heavy, paper_scenario()));
+  cases.push_back(make_case<PlanarArm>("end-effector mass m_e x0.8", light, paper_scenario()));
+  cases.push_back(make_case<PlanarArm>("l_ce = 0.6 (Slotine and Li's arm)",
+                                       design::PlanarArmParams::seed001(), paper_scenario()));
+  design::Scenario start = paper_scenario();
+  start.initial_state = Eigen::Vector4d(-0.5, 0, -0.25, 0);
+  cases.push_back(make_case<PlanarArm>("q(0) = (-0.5, -0.25)", nominal, start));
+  design::Scenario shaken = paper_scenario();
   const design::Signal shake{design::Signal::Shape::kSine, 2.0, 3.0, 0.0, 0.0};
-  shaken.scenario.disturbances = {shake, shake};
-  cases.push_back(shaken);
+  shaken.disturbances = {shake, shake};
+  cases.push_back(
+      make_case<PlanarArm>("torque disturbance 2 sin 3t on both joints", nominal, shaken));
   return cases;
 }
 
-class ArmTarget final : public tuning::TuningTarget {
- public:
-  ArmTarget() : cases_(arm_cases()) {
-    for (const ArmCase& c : cases_)
-      plants_.emplace_back(c.arm);
-  }
+std::vector<double> seed004_paper_values() {
+  std::vector<double> v(kCount);
+  v[kLambda] = 25.0;
+  v[kK0] = 15.0;
+  v[kEtaF] = 0.5;
+  v[kEtaG] = 0.5;
+  v[kEta0] = 0.2;
+  v[kEps0] = 1e-3;
+  v[kEpsBar] = 0.2;
+  v[kWidthScale] = 1.0;
+  return v;
+}
 
-  std::string name() const override { return "seed004_two_link_robot"; }
-  std::string scheme() const override { return "mimo_regularised_fuzzy"; }
-  std::vector<TunableParameter> parameters() const override { return seed004_parameters(); }
-  std::vector<double> initial_values() const override {
-    std::vector<double> v(kCount);
-    v[kLambda] = 25.0;
-    v[kK0] = 15.0;
-    v[kEtaF] = 0.5;
-    v[kEtaG] = 0.5;
-    v[kEta0] = 0.2;
-    v[kEps0] = 1e-3;
-    v[kEpsBar] = 0.2;
-    v[kWidthScale] = 1.0;
-    return v;
+/// The paper's controller (seed004_params(150)) with `v` in place.
+runtime::MimoRegularisedFuzzyParams seed004_controller(const std::vector<double>& v) {
+  const std::vector<TunableParameter> names = seed004_parameters();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0))
+      throw std::invalid_argument(names[i].name + ": must be > 0");
   }
-  std::vector<std::string> case_names() const override {
-    std::vector<std::string> names;
-    for (const ArmCase& c : cases_)
-      names.push_back(c.name);
-    return names;
+  runtime::MimoRegularisedFuzzyParams p = seed004_params(kInputBound);
+  p.lambda.setConstant(v[kLambda]);
+  p.k0.setConstant(v[kK0]);
+  p.eta_f = v[kEtaF];
+  p.eta_g = v[kEtaG];
+  p.eta_0 = v[kEta0];
+  p.eps0 = v[kEps0];
+  p.epsbar_f.setConstant(v[kEpsBar]);
+  p.epsbar_g.setConstant(v[kEpsBar]);
+  for (runtime::InputPartition& part : p.partitions) {
+    for (double& w : part.widths)
+      w *= v[kWidthScale];
   }
-
-  tuning::CaseRun run_case(const std::vector<double>& values, std::size_t k,
-                           bool record_trace) const override {
-    if (k >= cases_.size())
-      throw std::invalid_argument("case: index out of range");
-    runtime::MimoRegularisedFuzzyController<double> controller(controller_params(values));
-    design::SimulationOptions o;
-    o.record_trace = record_trace;
-    o.trace_every = 20;  // the reproduction's 2 ms rows
-    design::SimulationResult r = design::simulate(plants_[k], controller, cases_[k].scenario, o);
-    tuning::CaseRun run;
-    run.metrics = std::move(r.metrics);
-    run.trace = std::move(r.trace);
-    run.duration = cases_[k].scenario.duration;
-    run.sample_time = cases_[k].scenario.sample_time;
-    return run;
-  }
-
-  io::FrozenFile freeze(const std::vector<double>& values) const override {
-    io::FrozenFile f = io::freeze(controller_params(values));
-    f.provenance["tuning_target"] = name();
-    return f;
-  }
-
-  /// The paper's controller (seed004_params(150)) with `values` in place.
-  static runtime::MimoRegularisedFuzzyParams controller_params(const std::vector<double>& v) {
-    if (v.size() != kCount)
-      throw std::invalid_argument("values: expected " + std::to_string(kCount) + " entries");
-    const std::vector<TunableParameter> names = seed004_parameters();
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!std::isfinite(v[i]) || !(v[i] > 0.0))
-        throw std::invalid_argument(names[i].name + ": must be finite and > 0");
-    }
-    runtime::MimoRegularisedFuzzyParams p = seed004_params(kInputBound);
-    p.lambda.setConstant(v[kLambda]);
-    p.k0.setConstant(v[kK0]);
-    p.eta_f = v[kEtaF];
-    p.eta_g = v[kEtaG];
-    p.eta_0 = v[kEta0];
-    p.eps0 = v[kEps0];
-    p.epsbar_f.setConstant(v[kEpsBar]);
-    p.epsbar_g.setConstant(v[kEpsBar]);
-    for (runtime::InputPartition& part : p.partitions) {
-      for (double& w : part.widths)
-        w *= v[kWidthScale];
-    }
-    runtime::MimoRegularisedFuzzyController<double>::validate(p);
-    return p;
-  }
-
- private:
-  std::vector<ArmCase> cases_;
-  std::vector<design::PlanarArm> plants_;
-};
+  runtime::MimoRegularisedFuzzyController<double>::validate(p);
+  return p;
+}
 
 // ISE of both joints plus a small effort weight (10^-3 mean |u|^2, about 7 % of the paper's cost):
 // with u_M = 150 every candidate's peak |u| is at the bound, so the effort term is what prices the
 // paper's near bang-bang input (rms u = 146). A global stage (CRS2) over the box, then a BOBYQA
 // polish from its best point.
 tuning::TargetTuning seed004_settings() {
-  tuning::TargetTuning t;
-  t.weights.ise = 1.0e4;
-  t.weights.effort = 1.0e-3;
-  t.aggregation = tuning::Aggregation::kMean;
-  t.threads = 2;
-  tuning::SearchOptions global;
-  global.algorithm = "GN_CRS2_LM";
-  global.max_evaluations = 250;
-  global.seed = 1;
-  tuning::SearchOptions polish;
-  polish.algorithm = "LN_BOBYQA";
-  polish.max_evaluations = 80;
-  polish.initial_step = 0.05;
-  t.stages = {global, polish};
-  return t;
+  return example_tuning(1.0e4, 1.0e-3, {global_stage(250), local_stage(80, 0.05)});
 }
 
 }  // namespace
@@ -209,7 +146,15 @@ TuningExample seed004_two_link_robot_tuning() {
           "two-link robot, regularised-inverse adaptive fuzzy control with the tanh input bound "
           "u_M = 150 (81 rules); tunes lambda, K_0, eta_f, eta_g, eta_0, eps_0, epsbar and the "
           "membership widths",
-          [] { return std::unique_ptr<tuning::TuningTarget>(new ArmTarget()); }, seed004_settings};
+          [] {
+            return std::unique_ptr<tuning::TuningTarget>(
+                new SchemeTarget<runtime::MimoRegularisedFuzzyController<double>,
+                                 runtime::MimoRegularisedFuzzyParams>(
+                    "seed004_two_link_robot", "mimo_regularised_fuzzy", seed004_parameters(),
+                    seed004_paper_values(), arm_cases(), seed004_controller,
+                    /*trace_every=*/20));  // the reproduction's 2 ms rows
+          },
+          seed004_settings};
 }
 
 }  // namespace afc::examples::detail

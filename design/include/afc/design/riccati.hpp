@@ -17,6 +17,16 @@ enum class RiccatiStatus {
   kNoStabilisingSolution,  ///< eigenvalues on the stability boundary, or a singular basis
 };
 
+/// How solve_dare computes the Schur-type solution that Newton steps then refine.
+enum class DareMethod {
+  kAuto,              ///< doubling; the generalised Schur (QZ) method when doubling fails
+  kDoubling,          ///< structure-preserving doubling only (fails rather than fall back)
+  kGeneralisedSchur,  ///< QZ on the symplectic pencil only
+};
+
+/// The method that produced a RiccatiResult.
+enum class RiccatiMethod { kHamiltonianSchur, kDoubling, kGeneralisedSchur };
+
 struct RiccatiOptions {
   int max_newton_steps = 8;  ///< refinement after the Schur solve (stops when it stops helping)
   /// Newton steps run only while the relative residual is above this; 0 always refines.
@@ -26,6 +36,10 @@ struct RiccatiOptions {
   /// and the solution is accepted only if it stabilises A - G X with a relative residual below
   /// 1e-8, with a warning in `reason` (CAREX 2.8 is such a problem).
   double boundary_tolerance = 1e-10;
+  DareMethod dare_method = DareMethod::kAuto;
+  /// DARE doubling: at most this many doubling steps (each squares the closed-loop contraction;
+  /// 40 steps cover spectral radii up to 1 - 3e-11).
+  int max_doubling_steps = 40;
 };
 
 struct RiccatiResult {
@@ -41,6 +55,8 @@ struct RiccatiResult {
   /// more than 1e-8 relative or (CARE) the spectrum is near the imaginary axis.
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
+  RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
+  int doubling_steps = 0;  ///< DARE: doubling steps taken (also when it fell back to QZ)
   bool ok() const { return status == RiccatiStatus::kOk; }
 };
 
@@ -53,8 +69,12 @@ RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 /// CARE with a given symmetric G (H-infinity-type equations allow G indefinite).
 RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                 const Eigen::MatrixXd& q, const RiccatiOptions& options = {});
-/// DARE: generalised Schur form of the symplectic pencil [A 0; -Q I] - lambda [I G; 0 A^T]
-/// (LAPACK dgges, eigenvalues inside the unit circle first), then Newton-Hewer refinement.
+/// DARE: by default the structure-preserving doubling algorithm (n x n LU solves and products
+/// only; no inverse of A is needed), verified (relative residual, spectral radius of A - B K from
+/// its eigenvalues); if it breaks down, does not converge or its solution fails the checks, the
+/// generalised Schur form of the symplectic pencil [A 0; -Q I] - lambda [I G; 0 A^T] (LAPACK
+/// dgges, eigenvalues inside the unit circle first). Either is followed by Newton-Hewer
+/// refinement while the residual is above `refinement_threshold`. `method` says which ran.
 RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});

@@ -5,8 +5,12 @@
 // parameters with their bounds and starting values, the optimiser and its settings). Every further
 // line is one evaluation: its index, the candidate's physical values, the cost the optimiser was
 // given and the elapsed wall time, numbers with 17 significant digits (they read back to the same
-// double). Each line is written with one write(2) and fsync'ed before the optimiser continues, so
-// that a kill at any moment leaves at most a partial last line, which a reader ignores.
+// double; a non-finite one is the string "nan", "inf" or "-inf"). The gradient-based back ends
+// (minimize_ipopt, minimize_least_squares) also log what else they ask for, each call a line with
+// a `kind` ("gradient", "residuals", "constraint N", "constraint_gradient N") and its `outputs`,
+// and describe their settings in the header's `settings` text. Each line is written with one
+// write(2) and fsync'ed before the optimiser continues, so that a kill at any moment leaves at most
+// a partial last line, which a reader ignores.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +34,8 @@ struct CheckpointHeader {
   double initial_step = 0.0;
   std::vector<TunableParameter> parameters;
   std::vector<double> initial;  ///< the starting point, physical values
+  /// The back end's further settings as text (empty for minimize_bounded); must match on resume.
+  std::string settings = {};
 };
 
 struct CheckpointEntry {
@@ -37,6 +43,10 @@ struct CheckpointEntry {
   std::vector<double> values;
   double cost = 0.0;             ///< as given to the optimiser (a non-finite cost already replaced)
   double elapsed_seconds = 0.0;  ///< wall time of the search up to this evaluation, all sessions
+  /// Empty: a cost evaluation (`cost`). Otherwise what was called, e.g. "gradient", with its
+  /// result in `outputs` (`cost` unused).
+  std::string kind = {};
+  std::vector<double> outputs = {};
 };
 
 struct CheckpointLog {

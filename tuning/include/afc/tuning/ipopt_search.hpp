@@ -43,6 +43,13 @@ struct IpoptOptions {
   /// Pairs (s, y) kept by the limited-memory quasi-Newton (L-BFGS) Hessian approximation.
   int quasi_newton_memory = 6;
   std::vector<InequalityConstraint> constraints;
+  /// The append-only log (checkpoint.hpp) of every call of the cost, the gradient and the
+  /// constraints, and resume from it: Ipopt is deterministic given the same answers, so a resumed
+  /// search is answered from the log while the calls match it bit for bit, then continues live,
+  /// and ends as the uninterrupted one would, bit for bit. The functions are not called for the
+  /// logged calls. The header records the box, the start and the options above; a log written
+  /// for other ones is refused.
+  CheckpointOptions checkpoint;
 };
 
 /// Minimises the smooth `cost` over the box of `parameters` (in their unit coordinates, as
@@ -69,7 +76,9 @@ struct IpoptOptions {
 /// wrong size or outside the box, an empty cost or constraint function, or invalid options; a
 /// gradient of the wrong size or an exception thrown by a callback ends the search and is
 /// rethrown. A non-finite cost or constraint value is reported to Ipopt as an evaluation error
-/// (it then shortens the step); at the initial point it ends the search.
+/// (it then shortens the step); at the initial point it ends the search. With a checkpoint log:
+/// io::InputError(log, "checkpoint", reason) for a log that cannot be written, or on resume read,
+/// that describes another search, or that the search diverges from.
 SearchResult minimize_ipopt(const std::vector<TunableParameter>& parameters,
                             const std::vector<double>& initial, const CostFunction& cost,
                             const GradientFunction& gradient, const IpoptOptions& options);

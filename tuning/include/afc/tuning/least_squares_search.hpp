@@ -25,6 +25,12 @@ struct LeastSquaresOptions {
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
+  /// The append-only log (checkpoint.hpp) of every residual evaluation (the whole vector: about
+  /// 25 bytes per residual and evaluation), and resume from it: Levenberg-Marquardt is
+  /// deterministic given the same residuals, so a resumed search is answered from the log while
+  /// the points match it bit for bit, then continues live, and ends as the uninterrupted one
+  /// would, bit for bit. The header records the box, the start and the options above.
+  CheckpointOptions checkpoint;
 };
 
 /// Minimises cost = 1/2 ||r(values)||^2 over the box of `parameters`, in their unit coordinates
@@ -53,7 +59,9 @@ struct LeastSquaresOptions {
 /// Throws std::invalid_argument("field: reason") for invalid parameters, an initial point of the
 /// wrong size or outside the box, no function, invalid options, or residuals that are empty or
 /// not finite at the start; residuals of a changed length or an exception thrown by `residuals`
-/// end the search and are rethrown.
+/// end the search and are rethrown. With a checkpoint log: io::InputError(log, "checkpoint",
+/// reason) for a log that cannot be written, or on resume read, that describes another search, or
+/// that the search diverges from.
 SearchResult minimize_least_squares(const std::vector<TunableParameter>& parameters,
                                     const std::vector<double>& initial,
                                     const ResidualFunction& residuals,

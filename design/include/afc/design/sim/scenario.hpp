@@ -51,6 +51,16 @@ struct Metrics {
   long fault_samples = 0;       ///< samples with a non-finite input or output (held output)
   long gain_floor_samples = 0;  ///< samples where the controller's gain floor was active
   long saturated_samples = 0;   ///< samples where the output limit clipped u
+  long controller_samples = 0;  ///< controller samples run (fewer than samples() when diverged)
+  /// saturated_samples / controller_samples: the fraction of samples at which some input was at
+  /// its bound (the controller reported kFaultOutputSaturated).
+  double saturation_fraction = 0.0;
+  /// ||x(t_k) - x_hat_k||_2 over the samples, for controllers that expose their state estimate
+  /// x_hat (`state_estimate()`, as long as the state): the largest and the RMS value. Only
+  /// samples whose inputs were finite count; observer_samples is 0 for other controllers.
+  double max_observer_error = 0.0;
+  double rms_observer_error = 0.0;
+  long observer_samples = 0;
   std::vector<double> max_parameter_norms;  ///< max over time of each parameter block's norm
 };
 

@@ -18,10 +18,27 @@ namespace afc::design {
 ///   kSum:       offset + the sum of `terms` (e.g. seed 002's 0.1 sin(0.5 t) + 0.1 cos t)
 ///   kExponential: offset + amplitude exp(rate t) (with a sine, the exact output of a first-order
 ///               prefilter driven by a sine, seed 001 Ex. 1)
+///   kReferenceModel: a staircase command c(t) (= offset before the first step, steps[j].second
+///               from t = steps[j].first on) filtered by the critically damped reference model
+///               (omega / (s + omega))^n (n = model_order), at rest at `offset` for t < 0:
+///                 y(t) = offset + sum_j dc_j H(t - t_j),  H(tau) = 1 - e^{-w tau} sum_{k<n}
+///                 (w tau)^k / k!  (n = 2: 1 - (1 + w tau) e^{-w tau}),
+///               dc_j the jump at t_j. Its derivatives are exact: y .. y^(n-1) are continuous,
+///               y^(n) jumps at the steps, so n must be at least the number of
+///               derivatives the controller reads (Scenario::validate checks this).
 /// The random shapes are counter-based: the value on [k hold, (k+1) hold) is a hash of (seed, k),
 /// so it is a pure function of t: any evaluation order, RK4 stage or thread gives the same signal.
 struct Signal {
-  enum class Shape { kConstant, kSine, kSquare, kUniform, kGaussian, kSum, kExponential };
+  enum class Shape {
+    kConstant,
+    kSine,
+    kSquare,
+    kUniform,
+    kGaussian,
+    kSum,
+    kExponential,
+    kReferenceModel
+  };
   Shape shape = Shape::kConstant;
   double amplitude = 0.0;
   double angular_frequency = 1.0;  ///< omega [rad/s]
@@ -31,6 +48,21 @@ struct Signal {
   double hold = 1e-3;           ///< random shapes: how long each draw is held [s]
   std::vector<Signal> terms{};  ///< kSum only
   double rate = 0.0;            ///< kExponential only [1/s]
+  int model_order = 2;          ///< kReferenceModel only: the model's order n (1 ... 8)
+  /// kReferenceModel only: the command's steps (time [s], new value), times non-decreasing.
+  std::vector<std::pair<double, double>> steps{};
+
+  /// A staircase command filtered by the critically damped model (omega / (s + omega))^n.
+  static Signal reference_model(std::vector<std::pair<double, double>> command_steps,
+                                double bandwidth, int n = 2, double initial = 0.0) {
+    Signal s;
+    s.shape = Shape::kReferenceModel;
+    s.steps = std::move(command_steps);
+    s.angular_frequency = bandwidth;
+    s.model_order = n;
+    s.offset = initial;
+    return s;
+  }
 
   /// offset + sum of the given terms.
   static Signal sum(std::vector<Signal> parts, double offset = 0.0) {
@@ -56,6 +88,15 @@ struct Signal {
         double v = order == 0 ? offset : 0.0;
         for (const Signal& term : terms)
           v += term.derivative(t, order);
+        return v;
+      }
+      case Shape::kReferenceModel: {
+        double v = order == 0 ? offset : 0.0, level = offset;
+        for (const auto& [time, value] : steps) {
+          if (t >= time)
+            v += (value - level) * model_step_derivative(t - time, order);
+          level = value;
+        }
         return v;
       }
       case Shape::kSquare:
@@ -97,10 +138,38 @@ struct Signal {
       }
       return true;
     }
-    return shape == Shape::kConstant || shape == Shape::kSine || shape == Shape::kExponential;
+    return shape == Shape::kConstant || shape == Shape::kSine || shape == Shape::kExponential ||
+           shape == Shape::kReferenceModel;
   }
 
  private:
+  /// d^k/dtau^k of the model's unit-step response H at tau >= 0. For k >= 1 it is the
+  /// (k-1)-th derivative of the impulse response w^n tau^(n-1) e^{-w tau} / (n-1)!, by Leibniz:
+  /// d^m [tau^p e^{-w tau}] = sum_i C(m, i) p!/(p-i)! tau^(p-i) (-w)^(m-i) e^{-w tau}.
+  double model_step_derivative(double tau, int k) const {
+    const int n = model_order;
+    const double w = angular_frequency, decay = std::exp(-w * tau);
+    if (k == 0) {
+      double term = 1.0, sum = 1.0;  // sum_{j<n} (w tau)^j / j!
+      for (int j = 1; j < n; ++j) {
+        term *= w * tau / j;
+        sum += term;
+      }
+      return 1.0 - decay * sum;
+    }
+    const int m = k - 1, p = n - 1;
+    double gain = std::pow(w, n);  // w^n / (n-1)!
+    for (int j = 2; j <= p; ++j)
+      gain /= j;
+    double v = 0.0, binomial = 1.0, falling = 1.0;  // C(m, i), p!/(p-i)!
+    for (int i = 0; i <= m && i <= p; ++i) {
+      v += binomial * falling * std::pow(tau, p - i) * std::pow(-w, m - i);
+      binomial = binomial * (m - i) / (i + 1);
+      falling *= p - i;
+    }
+    return gain * v * decay;
+  }
+
   std::uint64_t draw_index(double t) const {
     const double k = std::floor(t / hold + 1e-9);
     return k > 0.0 ? static_cast<std::uint64_t>(k) : 0u;

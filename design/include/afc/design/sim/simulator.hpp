@@ -48,6 +48,32 @@ double parameter_norm(const C& c, Eigen::Index k) {
     return 0.0;
   }
 }
+
+// Controllers with an observer may expose its state estimate (x_hat, as long as the state).
+template <typename C, typename = void>
+struct has_state_estimate : std::false_type {};
+template <typename C>
+struct has_state_estimate<C, std::void_t<decltype(std::declval<const C&>().state_estimate())>>
+    : std::true_type {};
+
+// ||x - x_hat||_2^2 of the controller's estimate, or -1 when it has none of the state's length.
+template <typename C>
+double squared_estimate_error(const C& c, const Eigen::VectorXd& x) {
+  if constexpr (has_state_estimate<C>::value) {
+    const auto& estimate = c.state_estimate();
+    if (static_cast<Eigen::Index>(estimate.size()) != x.size())
+      return -1.0;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const double e = x[i] - static_cast<double>(estimate[i]);
+      sum += e * e;
+    }
+    return sum;
+  } else {
+    (void)c, (void)x;
+    return -1.0;
+  }
+}
 }  // namespace detail
 
 /// Runs `controller` (the runtime object itself, as embedded) against `plant`.
@@ -61,7 +87,9 @@ double parameter_norm(const C& c, Eigen::Index k) {
 /// accumulated, so runs are bit-for-bit repeatable.
 ///
 /// Controller requirements: `void step(const double* x, const double* r, double* u) noexcept` and
-/// `std::uint32_t faults() const`; optionally `parameter_block_count()` and `consequent_norm(k)`.
+/// `std::uint32_t faults() const`; optionally `parameter_block_count()` and `consequent_norm(k)`,
+/// and `state_estimate()` (x_hat of the last step, indexable, as long as the state) for the
+/// observer-error metrics, compared with the true state x(t_k) after each step.
 /// Precondition: scenario.validate(plant) is empty.
 template <typename Controller>
 SimulationResult simulate(const Plant& plant, Controller& controller, const Scenario& scenario,
@@ -128,6 +156,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
   for (std::size_t j = 0; j < delays.size(); ++j)
     delayed_pointers[j] = delayed_states[j].data();
   long grid_index = 0;
+  double observer_error_sum = 0.0;  // sum over samples of ||x - x_hat||^2
 
   auto rhs = [&](double t, const Eigen::VectorXd& state, Eigen::VectorXd& out) {
     for (int c = 0; c < nd && c < static_cast<int>(scenario.disturbances.size()); ++c) {
@@ -165,6 +194,15 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
       ++metrics.gain_floor_samples;
     if (faults & runtime::kFaultOutputSaturated)
       ++metrics.saturated_samples;
+    ++metrics.controller_samples;
+    if (!(faults & runtime::kFaultNonFiniteInput)) {
+      const double squared = detail::squared_estimate_error(controller, x);
+      if (squared >= 0.0) {
+        ++metrics.observer_samples;
+        observer_error_sum += squared;
+        metrics.max_observer_error = std::max(metrics.max_observer_error, std::sqrt(squared));
+      }
+    }
     metrics.max_abs_u = std::max(metrics.max_abs_u, u.cwiseAbs().maxCoeff());
     if (k > 0)
       metrics.u_total_variation += (u - u_previous).cwiseAbs().sum();
@@ -229,6 +267,14 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Scen
   if (metrics.simulated_time > 0.0) {
     metrics.rms_error = std::sqrt(metrics.ise / metrics.simulated_time);
     metrics.rms_u = std::sqrt(metrics.control_energy / metrics.simulated_time);
+  }
+  if (metrics.controller_samples > 0) {
+    metrics.saturation_fraction = static_cast<double>(metrics.saturated_samples) /
+                                  static_cast<double>(metrics.controller_samples);
+  }
+  if (metrics.observer_samples > 0) {
+    metrics.rms_observer_error =
+        std::sqrt(observer_error_sum / static_cast<double>(metrics.observer_samples));
   }
   return result;
 }

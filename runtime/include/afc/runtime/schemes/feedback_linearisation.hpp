@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cstdint>
+#include <stdexcept>
 
 #include "afc/runtime/faults.hpp"
 
@@ -27,10 +28,17 @@ class FeedbackLinearisation {
         p_(lambda.size()),
         f_(p_),
         g_(p_, p_),
+        gain_row_major_(p_ * p_),
         nu_(p_),
         solution_(Eigen::VectorXd::Zero(p_)),
         previous_(Eigen::VectorXd::Zero(p_)),
-        lu_(p_) {}
+        lu_(p_) {
+    // The sizes are fixed here, once: step() writes G(x) into a buffer of p x p entries.
+    if (lambda.size() < 1 || lambda.size() != k0.size()) {
+      throw std::invalid_argument(
+          "feedback linearisation: lambda and k0 need the same size, at least 1 output");
+    }
+  }
 
   void reset() noexcept {
     faults_ = kFaultNone;
@@ -50,7 +58,7 @@ class FeedbackLinearisation {
       }
     }
     model_.drift(x, f_.data());
-    double gain[64];
+    double* const gain = gain_row_major_.data();
     model_.input_gain(x, gain);
     for (Eigen::Index i = 0; i < p_; ++i) {
       for (Eigen::Index j = 0; j < p_; ++j)
@@ -76,6 +84,7 @@ class FeedbackLinearisation {
   Eigen::Index p_;
   Eigen::VectorXd f_;
   Eigen::MatrixXd g_;
+  Eigen::VectorXd gain_row_major_;  ///< G(x) as the model writes it (row-major, p x p)
   Eigen::VectorXd nu_, solution_, previous_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::uint32_t faults_ = kFaultNone;

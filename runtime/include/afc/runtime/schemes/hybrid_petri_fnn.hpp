@@ -105,6 +105,9 @@ class HybridPetriFnnController {
   const Vector& error_estimate(int output) const {
     return observers_[static_cast<std::size_t>(output)].estimate();
   }
+  /// x_hat = y_m - e_hat of the last step() (p n entries, output-major): the estimate the Petri
+  /// basis reads. Meaningful after a step() that did not hold for a non-finite input.
+  const Vector& state_estimate() const { return z_; }
 
   /// x = [x_11..x_1n, x_21, ...] of which only the outputs x_i1 are read; r = per output
   /// [y_m, y_m', ..., y_m^(n)]; writes u (p values).

@@ -117,6 +117,9 @@ class ObserverIt2FnnController {
   const Vector& error_estimate(int subsystem) const {
     return channels_[static_cast<std::size_t>(subsystem)].observer.estimate();
   }
+  /// x_hat = e_hat + y_r of the last step() (p n entries, subsystem-major): the estimate the
+  /// fuzzy systems read. Meaningful after a step() that did not hold for a non-finite input.
+  auto state_estimate() const { return z_.head(params_.subsystems * params_.order); }
   const CompensatorBounds<Scalar>& bound_estimates(int subsystem) const {
     return channels_[static_cast<std::size_t>(subsystem)].bounds;
   }

@@ -1,0 +1,172 @@
+// The HTML report (`afc tune --report`, `afc simulate --report`): a self-contained page that a
+// browser loads without errors and on which every figure is shown. The page is rendered by
+// headless Chromium (Debian's `chromium`); the page's own script writes what it saw into
+// #afc-report-status, which --dump-dom returns.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+#include <set>
+
+#include "afc/io/atomic_file.hpp"
+#include "integration/test_support.hpp"
+#include "report.hpp"
+
+namespace afc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kChromium = "/usr/bin/chromium";
+
+// The figures a reader of the papers expects from a tuning run.
+const std::set<std::string> kTuneFigures = {"tracking", "error", "control", "parameters",
+                                            "convergence"};
+
+// quick_tune.yaml with a 3-evaluation budget.
+fs::path tiny_tune_config(const test::ScratchDir& scratch) {
+  std::string text = io::read_file(test::source_path("tests/data/quick_tune.yaml"));
+  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 3");
+  const fs::path config = scratch.path() / "tune.yaml";
+  test::write_text(config, text);
+  return config;
+}
+
+// True when the test may run the browser; skips (outside CI) or fails (in CI) otherwise.
+bool chromium_available() {
+  if (fs::exists(kChromium))
+    return true;
+  return false;
+}
+
+// The DOM after load, as headless Chromium serialises it (its own profile in the scratch dir).
+std::string rendered_dom(const fs::path& page, const test::ScratchDir& scratch) {
+  const fs::path dom = scratch.path() / "dom.html", log = scratch.path() / "chromium.log";
+  const std::string command = std::string("timeout 120 ") + kChromium +
+                              " --headless=new --no-sandbox --disable-gpu --no-first-run"
+                              " --user-data-dir='" +
+                              (scratch.path() / "chromium-profile").string() +
+                              "' --dump-dom 'file://" + page.string() + "' > '" + dom.string() +
+                              "' 2> '" + log.string() + "'";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command << "\n" << test::read_text(log);
+  return test::read_text(dom);
+}
+
+// Every figure the page lists in its summary (<ul id="afc-report-figures">).
+std::set<std::string> listed_figures(const std::string& html) {
+  std::set<std::string> names;
+  const std::size_t begin = html.find("<ul id=\"afc-report-figures\">");
+  const std::size_t end = html.find("</ul>", begin);
+  if (begin == std::string::npos || end == std::string::npos)
+    return names;
+  const std::string list = html.substr(begin, end - begin);
+  const std::regex link("href=\"#fig-([a-z_]+)\"");
+  for (std::sregex_iterator it(list.begin(), list.end(), link), last; it != last; ++it)
+    names.insert((*it)[1]);
+  return names;
+}
+
+// The page loads nothing: every src is a data: URI and there is no link, stylesheet or frame.
+void expect_self_contained(const std::string& html) {
+  const std::regex source("(src|href)=\"([^\"]*)\"");
+  for (std::sregex_iterator it(html.begin(), html.end(), source), last; it != last; ++it) {
+    const std::string attribute = (*it)[1], value = (*it)[2];
+    if (attribute == "src")
+      EXPECT_EQ(value.rfind("data:image/", 0), 0u) << value.substr(0, 80);
+    else
+      EXPECT_EQ(value.rfind("#", 0), 0u) << value;
+  }
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<iframe"), std::string::npos);
+  EXPECT_EQ(html.find("url("), std::string::npos);
+}
+
+// Renders the page and checks the page's verdict: every listed figure shown, no error.
+void expect_every_figure_shown(const fs::path& page, const std::set<std::string>& expected,
+                               const test::ScratchDir& scratch) {
+  if (!chromium_available()) {
+    if (std::getenv("CI") != nullptr)
+      FAIL() << kChromium << " is missing (Debian package chromium, scripts/packages.txt)";
+    GTEST_SKIP() << kChromium << " is not installed (apt-get install chromium)";
+  }
+  const std::set<std::string> listed = listed_figures(test::read_text(page));
+  for (const auto& name : expected)
+    EXPECT_TRUE(listed.count(name)) << name << " is not listed in the summary";
+  const std::string dom = rendered_dom(page, scratch);
+  std::smatch status;
+  ASSERT_TRUE(std::regex_search(
+      dom, status,
+      std::regex("<p id=\"afc-report-status\">figures: ([0-9]+) of ([0-9]+) shown; errors: "
+                 "([^<]*)</p>")))
+      << "no status written by the page's script:\n"
+      << dom.substr(0, 2000);
+  EXPECT_EQ(status[3].str(), "none");
+  EXPECT_EQ(std::stoul(status[1].str()), listed.size());
+  EXPECT_EQ(std::stoul(status[2].str()), listed.size());
+  for (const auto& name : listed) {
+    EXPECT_TRUE(std::regex_search(dom, std::regex("<figure id=\"fig-" + name +
+                                                  "\"[^>]*data-shown=\"yes\"")))
+        << name << " was not shown";
+  }
+}
+
+TEST(Report, TuneReportIsSelfContainedAndShowsEveryFigure) {
+  const test::ScratchDir scratch("report-tune");
+  const fs::path config = tiny_tune_config(scratch), out = scratch.path() / "out";
+  const test::CommandResult r = test::run_afc(
+      "tune '" + config.string() + "' --out '" + out.string() + "' --report", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const auto& name : kTuneFigures) {
+    EXPECT_TRUE(fs::exists(out / (name + ".svg"))) << name;
+    EXPECT_TRUE(fs::exists(out / (name + ".png"))) << name;
+  }
+  const fs::path page = out / "report.html";
+  ASSERT_TRUE(fs::exists(page));
+  const std::string html = test::read_text(page);
+  expect_self_contained(html);
+  EXPECT_EQ(listed_figures(html), kTuneFigures);
+  // The bounds the figures must show: the projection bounds zeta m_theta = 2 * (30, 30, 30, 15)
+  // of quick_tune.yaml on the parameter figure.
+  const std::string parameters_svg = test::read_text(out / "parameters.svg");
+  for (const char* bound : {"= 60", "= 30"})
+    EXPECT_NE(parameters_svg.find(bound), std::string::npos) << bound;
+  expect_every_figure_shown(page, kTuneFigures, scratch);
+}
+
+TEST(Report, SimulateReportOfTheTunedFileShowsEveryFigure) {
+  const test::ScratchDir scratch("report-simulate");
+  const fs::path config = tiny_tune_config(scratch), out = scratch.path() / "out";
+  ASSERT_EQ(
+      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch)
+          .exit_code,
+      0);
+  const fs::path report = scratch.path() / "replay";
+  const test::CommandResult r = test::run_afc(
+      "simulate '" + (out / "params.afc.json").string() + "' --report '" + report.string() + "'",
+      scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const fs::path page = report / "report.html";
+  ASSERT_TRUE(fs::exists(page));
+  const std::string html = test::read_text(page);
+  expect_self_contained(html);
+  // A replay has no search: no convergence figure.
+  const std::set<std::string> replay_figures = {"tracking", "error", "control", "parameters"};
+  EXPECT_EQ(listed_figures(html), replay_figures);
+  expect_every_figure_shown(page, replay_figures, scratch);
+}
+
+TEST(Report, TextIsEscapedAndBase64MatchesRfc4648) {
+  EXPECT_EQ(html_escaped("<a href=\"x\">&'</a>"),
+            "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
+  // RFC 4648, section 10.
+  const std::pair<const char*, const char*> vectors[] = {
+      {"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},        {"foo", "Zm9v"},
+      {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, encoded] : vectors)
+    EXPECT_EQ(base64_encoded(plain), encoded) << plain;
+  EXPECT_EQ(base64_encoded(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+}  // namespace
+}  // namespace afc::cli

@@ -1,0 +1,287 @@
+// The checkpoint log of the gradient-based back ends (minimize_ipopt with exact or finite-
+// difference gradients and a constraint, minimize_least_squares): a search resumed from a log cut
+// at any point, a partial last line included, ends as the uninterrupted one, bit for bit, without
+// calling the functions for the logged calls; logs of other searches, or that the search diverges
+// from, are refused.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "afc/io/input_error.hpp"
+#include "afc/tuning/checkpoint.hpp"
+#include "afc/tuning/ipopt_search.hpp"
+#include "afc/tuning/least_squares_search.hpp"
+
+namespace afc::tuning {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(fs::temp_directory_path() /
+              ("afc-backend-checkpoint-" + name + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() { fs::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+int line_count(const std::string& text) {
+  int n = 0;
+  for (char c : text)
+    n += c == '\n';
+  return n;
+}
+
+// The header and the first `entries` complete lines of a log.
+std::string first_lines(const std::string& text, int entries) {
+  std::size_t at = 0;
+  for (int line = 0; line <= entries; ++line)
+    at = text.find('\n', at) + 1;
+  return text.substr(0, at);
+}
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+void expect_identical(const SearchResult& a, const SearchResult& b) {
+  ASSERT_EQ(a.evaluations, b.evaluations);
+  ASSERT_EQ(a.best_values.size(), b.best_values.size());
+  for (std::size_t i = 0; i < a.best_values.size(); ++i)
+    EXPECT_TRUE(same_bits(a.best_values[i], b.best_values[i])) << "parameter " << i;
+  EXPECT_TRUE(same_bits(a.best_cost, b.best_cost));
+  EXPECT_EQ(a.stop_reason, b.stop_reason);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t k = 0; k < a.history.size(); ++k) {
+    EXPECT_TRUE(same_bits(a.history[k].cost, b.history[k].cost) ||
+                (std::isnan(a.history[k].cost) && std::isnan(b.history[k].cost)))
+        << "evaluation " << k + 1;
+    EXPECT_TRUE(same_bits(a.history[k].best_cost, b.history[k].best_cost) ||
+                (std::isnan(a.history[k].best_cost) && std::isnan(b.history[k].best_cost)))
+        << "evaluation " << k + 1;
+    EXPECT_EQ(a.history[k].values, b.history[k].values) << "evaluation " << k + 1;
+  }
+}
+
+std::vector<TunableParameter> parameters() {
+  return {{"gain", 0.1, 10.0, Scale::kLog},
+          {"offset", -1.0, 1.0, Scale::kLinear},
+          {"rate", 1.0, 1000.0, Scale::kLog}};
+}
+const std::vector<double> kStart = {1.0, 0.0, 10.0};
+
+// A smooth bowl with its minimum at (2, 0.3, 40), and its gradient in physical coordinates.
+double bowl(const std::vector<double>& x) {
+  const double a = std::log(x[0] / 2.0), b = x[1] - 0.3, c = std::log(x[2] / 40.0);
+  return a * a + 3.0 * b * b + c * c + 0.5 * a * c + 0.1 * std::sin(5.0 * b);
+}
+std::vector<double> bowl_gradient(const std::vector<double>& x) {
+  const double a = std::log(x[0] / 2.0), b = x[1] - 0.3, c = std::log(x[2] / 40.0);
+  return {(2.0 * a + 0.5 * c) / x[0], 6.0 * b + 0.5 * std::cos(5.0 * b),
+          (2.0 * c + 0.5 * a) / x[2]};
+}
+
+// Calls of the user's functions, counted.
+struct Counted {
+  int costs = 0, gradients = 0, constraints = 0, residuals = 0;
+};
+
+// Ipopt with the constraint offset <= 0.1 (active at the solution), exact or FD gradients.
+SearchResult run_ipopt(bool exact, const std::string& log, bool resume, Counted& n) {
+  IpoptOptions o;
+  o.max_evaluations = 400;
+  o.checkpoint.path = log;
+  o.checkpoint.resume = resume;
+  o.checkpoint.source_sha256 = "feed";
+  o.constraints.push_back({"offset_cap",
+                           [&n](const std::vector<double>& x) {
+                             ++n.constraints;
+                             return x[1] - 0.1;
+                           },
+                           {}});
+  GradientFunction gradient;
+  if (exact) {
+    gradient = [&n](const std::vector<double>& x) {
+      ++n.gradients;
+      return bowl_gradient(x);
+    };
+  }
+  return minimize_ipopt(
+      parameters(), kStart,
+      [&n](const std::vector<double>& x) {
+        ++n.costs;
+        return bowl(x);
+      },
+      gradient, o);
+}
+
+// Levenberg-Marquardt fitting y = gain exp(-t / rate) + offset at 40 samples.
+SearchResult run_least_squares(const std::string& log, bool resume, Counted& n) {
+  LeastSquaresOptions o;
+  o.max_evaluations = 300;
+  o.checkpoint.path = log;
+  o.checkpoint.resume = resume;
+  o.checkpoint.source_sha256 = "feed";
+  return minimize_least_squares(
+      parameters(), kStart,
+      [&n](const std::vector<double>& x) {
+        ++n.residuals;
+        std::vector<double> r(40);
+        for (std::size_t k = 0; k < r.size(); ++k) {
+          const double t = 2.0 * static_cast<double>(k);
+          r[k] = x[0] * std::exp(-t / x[2]) + x[1] - (3.0 * std::exp(-t / 25.0) - 0.2);
+        }
+        return r;
+      },
+      o);
+}
+
+class GradientBackendResume : public ::testing::TestWithParam<const char*> {
+ protected:
+  SearchResult run(const std::string& log, bool resume, Counted& n) const {
+    const std::string backend = GetParam();
+    if (backend == "ceres_lm")
+      return run_least_squares(log, resume, n);
+    return run_ipopt(backend == "ipopt", log, resume, n);
+  }
+};
+
+TEST_P(GradientBackendResume, ResumedFromAnyCutEqualsTheUninterruptedSearchBitForBit) {
+  ScratchDir dir(GetParam());
+  Counted plain_calls;
+  const SearchResult unlogged = run("", false, plain_calls);
+  Counted full_calls;
+  const SearchResult full = run(dir.file("full.jsonl"), false, full_calls);
+  // Logging changes nothing.
+  expect_identical(unlogged, full);
+  const std::string text = read_text(dir.file("full.jsonl"));
+  const int entries = line_count(text) - 1;
+  ASSERT_GT(full.evaluations, 10);
+  // One entry per call of any function.
+  EXPECT_EQ(entries, full_calls.costs + full_calls.gradients + full_calls.constraints +
+                         full_calls.residuals);
+  EXPECT_EQ(full.replayed_evaluations, 0);
+
+  for (int kept : {0, 1, entries / 3, entries / 2 + 1, entries - 1, entries}) {
+    SCOPED_TRACE("kept " + std::to_string(kept) + " of " + std::to_string(entries));
+    const std::string cut = dir.file("cut.jsonl");
+    std::string head = first_lines(text, kept);
+    if (kept < entries)  // a kill in the middle of the next write
+      head += text.substr(head.size(), (text.find('\n', head.size()) - head.size()) / 2);
+    write_text(cut, head);
+    Counted resumed_calls;
+    const SearchResult resumed = run(cut, true, resumed_calls);
+    expect_identical(full, resumed);
+    // The logged calls were answered from the log: only the rest ran.
+    EXPECT_EQ(resumed_calls.costs + resumed_calls.gradients + resumed_calls.constraints +
+                  resumed_calls.residuals,
+              entries - kept);
+    // The resumed log is the uninterrupted one but for the elapsed times.
+    const std::string again = read_text(cut);
+    EXPECT_EQ(line_count(again), entries + 1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, GradientBackendResume,
+                         ::testing::Values("ipopt", "ipopt_fd", "ceres_lm"));
+
+TEST(GradientBackendCheckpoint, LogOfAnotherSearchOrThatTheSearchLeavesIsRefused) {
+  ScratchDir dir("refused");
+  Counted n;
+  run_ipopt(true, dir.file("ipopt.jsonl"), false, n);
+  const std::string text = read_text(dir.file("ipopt.jsonl"));
+  // Written with exact gradients: a finite-difference search is another search.
+  try {
+    run_ipopt(false, dir.file("ipopt.jsonl"), true, n);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
+  }
+  // A least-squares search does not resume an Ipopt log.
+  try {
+    run_least_squares(dir.file("ipopt.jsonl"), true, n);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("optimiser ipopt"), std::string::npos) << e.what();
+  }
+  // A logged point the search does not ask for (the second entry's first value changed).
+  std::string tampered = first_lines(text, 3);
+  const std::size_t second = tampered.find('\n', tampered.find('\n') + 1) + 1;
+  const std::size_t value = tampered.find("\"values\":[", second) + 10;
+  tampered.insert(value, "1");
+  write_text(dir.file("tampered.jsonl"), tampered);
+  try {
+    run_ipopt(true, dir.file("tampered.jsonl"), true, n);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("diverges from the log at entry 2"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(GradientBackendCheckpoint, NonFiniteValuesReadBackAsTheyWere) {
+  CheckpointEntry e;
+  e.evaluation = 3;
+  e.values = {1.0, -0.0, 2.5};
+  e.kind = "residuals";
+  e.outputs = {std::nan(""), INFINITY, -INFINITY, 0.1};
+  ScratchDir dir("non-finite");
+  CheckpointHeader h;
+  h.algorithm = "ceres_lm";
+  h.max_evaluations = 5;
+  h.parameters = parameters();
+  h.initial = kStart;
+  h.settings = "x";
+  std::string text = checkpoint_header_line(h);
+  for (int k = 1; k <= 3; ++k) {
+    CheckpointEntry line = e;
+    line.evaluation = k;
+    if (k == 2) {
+      line.kind.clear();
+      line.cost = std::nan("");
+    }
+    text += checkpoint_entry_line(line);
+  }
+  write_text(dir.file("log.jsonl"), text);
+  const CheckpointLog log = read_checkpoint(dir.file("log.jsonl"));
+  EXPECT_EQ(log.header.settings, "x");
+  EXPECT_EQ(checkpoint_mismatch(log.header, h), "");
+  ASSERT_EQ(log.entries.size(), 3u);
+  EXPECT_EQ(log.entries[0].kind, "residuals");
+  ASSERT_EQ(log.entries[0].outputs.size(), 4u);
+  EXPECT_TRUE(std::isnan(log.entries[0].outputs[0]));
+  EXPECT_EQ(log.entries[0].outputs[1], INFINITY);
+  EXPECT_EQ(log.entries[0].outputs[2], -INFINITY);
+  EXPECT_TRUE(same_bits(log.entries[0].outputs[3], 0.1));
+  EXPECT_TRUE(same_bits(log.entries[0].values[1], -0.0));
+  EXPECT_EQ(log.entries[1].kind, "");
+  EXPECT_TRUE(std::isnan(log.entries[1].cost));
+}
+
+}  // namespace
+}  // namespace afc::tuning

@@ -1,0 +1,28 @@
+// The registry of optimisers a tuning run may name (tuning.algorithm, and the stages of the seed
+// examples' tune files): what is_tuning_algorithm accepts and `afc list` shows.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace afc::tuning {
+
+struct TuningAlgorithm {
+  std::string name;         ///< as written in configs, e.g. "LN_BOBYQA" or "ipopt"
+  bool derivative_free;     ///< NLopt's LN_* / GN_* (minimize_bounded; checkpointed, resumable)
+  std::string description;  ///< one line
+};
+
+/// The gradient-based back ends of afc-tune configs (gp_robust_fnn only): ipopt, ipopt_fd,
+/// ceres_lm. They write no checkpoint log.
+const std::vector<TuningAlgorithm>& gradient_tuning_algorithms();
+
+/// Every derivative-free NLopt algorithm this NLopt has (is_derivative_free_algorithm), in
+/// NLopt's order, described by NLopt's own name for it.
+std::vector<TuningAlgorithm> derivative_free_algorithms();
+
+/// derivative_free_algorithms() then gradient_tuning_algorithms(): exactly the names that
+/// is_tuning_algorithm accepts.
+std::vector<TuningAlgorithm> tuning_algorithms();
+
+}  // namespace afc::tuning
