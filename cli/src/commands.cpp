@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "afc/design/sim/simulator.hpp"
+#include "afc/examples/tuning_targets.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/input_error.hpp"
 #include "afc/io/json_field.hpp"
@@ -132,8 +134,8 @@ ReportTable tune_table(const TuneConfig& config, const tuning::TuningOutcome& o)
                           exact(o.initial_values[i]), exact(o.best_values[i])});
   }
   if (!config.problem.variations.empty())
-    table.rows.push_back({"aggregate cost over the cases", exact(o.initial.cost),
-                          exact(o.best.cost)});
+    table.rows.push_back(
+        {"aggregate cost over the cases", exact(o.initial.cost), exact(o.best.cost)});
   add_metric_rows(table, {&o.initial.metrics, &o.best.metrics},
                   {o.initial.nominal_cost, o.best.nominal_cost});
   table.rows.push_back({"evaluations", "", std::to_string(o.search.evaluations)});
@@ -254,8 +256,8 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
     add_frozen_bounds(f, figures);
     figures.control_bounds.push_back({config.problem.weights.max_abs_u, "max|u| constraint"});
     if (options.report) {
-      write_run_report(out_dir, "afc tune: " + config.name, figures, tune_table(config, o),
-                       summary, log);
+      write_run_report(out_dir, "afc tune: " + config.name, figures, tune_table(config, o), summary,
+                       log);
     } else {
       for (const Figure& figure : draw_run_figures(figures, out_dir, {FigureFormat::kPng}))
         log << "wrote " << figure.paths.front() << "\n";
@@ -267,13 +269,88 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   return run;
 }
 
+namespace {
+
+// The values a seed example's frozen file was made from: the tuned values afc tune records, or the
+// paper's (afc design on the example's tune file records no values: it froze the start).
+std::vector<double> example_values(const io::FrozenFile& frozen, const tuning::TuningTarget& target,
+                                   const std::string& params_path) {
+  const nlohmann::json& provenance = frozen.provenance;
+  if (!provenance.is_object() || !provenance.contains("tuned_values"))
+    return target.initial_values();
+  const io::JsonField recorded(provenance.at("tuned_values"), params_path,
+                               "provenance.tuned_values");
+  std::vector<double> values;
+  for (const tuning::TunableParameter& p : target.parameters())
+    values.push_back(recorded.at(p.name).number());
+  return values;
+}
+
+// The parts of a frozen file that define its controller (everything but provenance and scenario).
+nlohmann::json controller_part(const io::FrozenFile& file) {
+  nlohmann::json j = io::to_json(file);
+  return {{"scheme", j["scheme"]},
+          {"sample_time", j["sample_time"]},
+          {"dimensions", j["dimensions"]},
+          {"controller", j["controller"]},
+          {"certificate", j["certificate"]}};
+}
+
+// A seed example's frozen file (afc tune or afc design on an afc-tune-example file) names its
+// example and case instead of carrying a plant: the registered target rebuilds the controller from
+// the recorded values and simulates the case with the runtime scheme. The replay first checks that
+// those values give exactly the file's controller, so what runs is what the file holds.
+Replay replay_example_file(const std::string& params_path, Replay replay, bool record_trace) {
+  const io::JsonField scenario(replay.frozen.scenario, params_path, "scenario");
+  scenario.require_only({"example", "case"});
+  const std::string name = scenario.at("example").string();
+  const examples::TuningExample* example = nullptr;
+  try {
+    example = &examples::find_tuning_example(name);
+  } catch (const std::invalid_argument& e) {
+    scenario.at("example").fail(e.what());
+  }
+  const std::unique_ptr<tuning::TuningTarget> target = example->make_target();
+  const std::vector<std::string> cases = target->case_names();
+  const std::string case_name = scenario.at("case").string();
+  const auto found = std::find(cases.begin(), cases.end(), case_name);
+  if (found == cases.end())
+    scenario.at("case").fail("not a case of " + name);
+  const std::vector<double> values = example_values(replay.frozen, *target, params_path);
+  if (controller_part(target->freeze(values)) != controller_part(replay.frozen)) {
+    throw io::InputError(params_path, "provenance.tuned_values",
+                         "these values do not give the file's controller with example " + name +
+                             " (edited file, or another afc version)");
+  }
+  const std::size_t k = static_cast<std::size_t>(found - cases.begin());
+  const tuning::CaseRun run = target->run_case(values, k, record_trace);
+  replay.result.metrics = run.metrics;
+  replay.result.trace = run.trace;
+  // Priced with the weights the tuning used (recorded in the provenance), else the example's own.
+  tuning::CostWeights weights = example->default_settings().weights;
+  if (replay.frozen.provenance.is_object() && replay.frozen.provenance.contains("cost_weights")) {
+    weights = read_cost(io::JsonField(replay.frozen.provenance.at("cost_weights"), params_path,
+                                      "provenance.cost_weights"));
+  }
+  design::Scenario priced;
+  priced.duration = run.duration;
+  priced.sample_time = run.sample_time;
+  replay.cost = tuning::price(run.metrics, priced, weights);
+  return replay;
+}
+
+}  // namespace
+
 Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   Replay replay;
   replay.frozen = io::load_frozen_file(params_path);
+  if (replay.frozen.scenario.is_object() && replay.frozen.scenario.contains("example"))
+    return replay_example_file(params_path, std::move(replay), record_trace);
   if (replay.frozen.scheme != "gp_robust_fnn") {
     throw io::InputError(params_path, "scheme",
-                         "afc simulate replays gp_robust_fnn files only (this file holds '" +
-                             replay.frozen.scheme + "')");
+                         "this " + replay.frozen.scheme +
+                             " file names no seed example (scenario.example), and afc simulate "
+                             "reads a plant and scenario block for gp_robust_fnn files only");
   }
   const runtime::GpRobustFnnParams& frozen =
       io::parameters<runtime::GpRobustFnnParams>(replay.frozen, params_path);
@@ -308,17 +385,24 @@ std::string write_replay_report(const std::string& params_path, const Replay& re
   figures.columns = replay.result.trace.columns;
   io::write_file_atomically(figures.trace_csv, replay.result.trace.to_csv());
   add_frozen_bounds(replay.frozen, figures);
-  // The frozen file's scenario carries the cost, and with it the max |u| constraint if any.
-  const nlohmann::json& cost = replay.frozen.scenario.at("cost");
-  if (cost.contains("max_abs_u") && cost.at("max_abs_u").is_number())
-    figures.control_bounds.push_back({cost.at("max_abs_u").get<double>(), "max|u| constraint"});
+  // The frozen file's scenario carries the cost (a seed example's file: its provenance), and with
+  // it the max |u| constraint if any.
+  const nlohmann::json* cost = nullptr;
+  if (replay.frozen.scenario.contains("cost"))
+    cost = &replay.frozen.scenario.at("cost");
+  else if (replay.frozen.provenance.is_object() &&
+           replay.frozen.provenance.contains("cost_weights"))
+    cost = &replay.frozen.provenance.at("cost_weights");
+  if (cost != nullptr && cost->contains("max_abs_u") && cost->at("max_abs_u").is_number() &&
+      cost->at("max_abs_u").get<double>() > 0.0)
+    figures.control_bounds.push_back({cost->at("max_abs_u").get<double>(), "max|u| constraint"});
   ReportTable table;
   table.header = {"quantity", "replay"};
   table.rows.push_back({"frozen file", params_path});
   table.rows.push_back({"scheme", replay.frozen.scheme});
   add_metric_rows(table, {&replay.result.metrics}, {replay.cost});
-  const std::string details = "afc simulate: " + params_path + "\n" +
-                              format_metrics(replay.result.metrics, replay.cost);
+  const std::string details =
+      "afc simulate: " + params_path + "\n" + format_metrics(replay.result.metrics, replay.cost);
   return write_run_report(out_dir, "afc simulate: " + params_path, figures, table, details, log);
 }
 

@@ -552,7 +552,12 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
 
   const JsonField t = root.at("tuning");
   t.require_only({"algorithm", "max_evaluations", "max_seconds", "seed", "initial_step", "cost",
-                  "parameters", "scenarios"});
+                  "parameters", "scenarios", "warm_start"});
+  if (auto warm = t.find("warm_start")) {
+    static const tuning::WarmStart kWarmStarts[] = {tuning::WarmStart::kNone,
+                                                    tuning::WarmStart::kIdentification};
+    problem.warm_start = kWarmStarts[warm->choice({"none", "identification"})];
+  }
   if (auto sc = t.find("scenarios")) {
     sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
     const auto nominal = std::dynamic_pointer_cast<const design::InvertedPendulum>(problem.plant);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <sstream>
@@ -23,9 +24,14 @@
 namespace afc::cli {
 namespace {
 
+// The shortest of %.15g, %.16g, %.17g that reads back as `v` (0.1, not 0.10000000000000001).
 std::string exact(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (std::strtod(buffer, nullptr) == v)
+      break;
+  }
   return buffer;
 }
 
@@ -185,7 +191,7 @@ std::string default_tune_config() {
        "\n"
        "# The plant the controller is designed and tuned for.\n"
        "plant:\n"
-       "  # The cart-pole of seed 000 eq. (51) (required; the only plant of afc-tune configs).\n"
+       "  # The cart-pole of seed 000 eq. (51) (required; or `equations`, docs/config.md).\n"
        "  type: inverted_pendulum\n"
        "  # Cart mass M [kg] (required).\n"
        "  cart_mass: "

@@ -93,8 +93,7 @@ ReportTable example_table(const tuning::TuningTarget& target,
   for (std::size_t k = 0; k < names.size(); ++k) {
     table.rows.push_back(
         {"cost, case " + names[k], exact(o.initial.case_costs[k]), exact(o.best.case_costs[k])});
-    table.rows.push_back({"max |u|, case " + names[k],
-                          exact(o.initial.runs[k].metrics.max_abs_u),
+    table.rows.push_back({"max |u|, case " + names[k], exact(o.initial.runs[k].metrics.max_abs_u),
                           exact(o.best.runs[k].metrics.max_abs_u)});
   }
   table.rows.push_back({"aggregate cost", exact(o.initial.cost), exact(o.best.cost)});
@@ -240,7 +239,13 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
   try {
     run.outcome = tuning::tune_target(*target, settings);
   } catch (const std::invalid_argument& e) {
-    throw config.locations.locate(io::InputError(config_path, "tuning", e.what()));
+    // tune_target names the field ("tuning.optimiser: reason"); the config is the file at fault.
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    const bool named = colon != std::string::npos && what.find(' ') >= colon;
+    throw config.locations.locate(io::InputError(config_path,
+                                                 named ? what.substr(0, colon) : "tuning",
+                                                 named ? what.substr(colon + 2) : what));
   }
   const tuning::TargetOutcome& o = run.outcome;
   for (const tuning::SearchResult& r : o.stages)
@@ -338,8 +343,7 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
     const double case0_bound =
         settings.case_max_abs_u.empty() ? settings.weights.max_abs_u : settings.case_max_abs_u[0];
     figures.control_bounds.push_back(
-        {case0_bound, config.max_abs_u_from_paper ? "max|u| constraint (paper's max|u|)"
-                                                  : "max|u| constraint"});
+        {case0_bound, config.max_abs_u_from_paper ? "max|u| (paper's)" : "max|u| constraint"});
     if (options.report) {
       write_run_report(out_dir, "afc tune: " + config.example, figures,
                        example_table(*target, parameters, o), summary.str(), log);

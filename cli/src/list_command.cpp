@@ -32,7 +32,8 @@ std::string list_everything() {
     s << " " << name;
   s << "\n  the seed examples' parameters are listed with each example below\n\n"
     << "plants:\n"
-    << "  in afc tune configs: inverted_pendulum (cart_mass, pole_mass, half_length, gravity)\n"
+    << "  in afc tune configs: inverted_pendulum (cart_mass, pole_mass, half_length, gravity),\n"
+    << "    equations (order, states, constants, f, g; docs/config.md)\n"
     << "  in the design library and the reproductions: InvertedPendulum, PlanarArm (seeds 001, "
        "004), UniformRodArm (002),\n"
     << "    FixedSpringPendulums (002), MovingSpringPendulums (001), FlexibleJointRobot / "
@@ -48,7 +49,7 @@ std::string list_everything() {
     std::snprintf(row, sizeof row, "    %-24s %s\n", a.name.c_str(), a.description.c_str());
     s << row;
   }
-  s << "  gradient-based (afc-tune configs only; no checkpoint log):\n";
+  s << "  gradient-based (afc-tune configs only):\n";
   for (const tuning::TuningAlgorithm& a : tuning::gradient_tuning_algorithms()) {
     char row[200];
     std::snprintf(row, sizeof row, "    %-24s %s\n", a.name.c_str(), a.description.c_str());
@@ -64,9 +65,9 @@ std::string list_everything() {
     const std::vector<double> start = target->initial_values();
     for (std::size_t i = 0; i < parameters.size(); ++i) {
       char item[160];
-      std::snprintf(item, sizeof item, "%s %s %g in [%g, %g]", i ? "," : "",
-                    parameters[i].name.c_str(), start[i], parameters[i].lower, parameters[i].upper);
-      s << (i % 3 == 0 ? "\n        " : "") << item;
+      std::snprintf(item, sizeof item, "%s %g in [%g, %g]%s", parameters[i].name.c_str(), start[i],
+                    parameters[i].lower, parameters[i].upper, i + 1 < parameters.size() ? "," : "");
+      s << (i % 3 == 0 ? "\n       " : "") << " " << item;
     }
     s << "\n";
   }

@@ -16,6 +16,7 @@
 #include "design_command.hpp"
 #include "example_tune_command.hpp"
 #include "list_command.hpp"
+#include "report_command.hpp"
 #include "reproduce_command.hpp"
 #include "solve_command.hpp"
 
@@ -92,10 +93,16 @@ int run_simulate(const std::string& params, const std::string& trace_path,
                  const std::string& report_dir) {
   const afc::cli::Replay replay =
       afc::cli::replay_frozen_file(params, !trace_path.empty() || !report_dir.empty());
-  std::cout << "afc simulate: " << params << " (scheme " << replay.frozen.scheme << ", "
-            << afc::io::parameters<afc::runtime::GpRobustFnnParams>(replay.frozen).rule_count()
-            << " rules)\n"
-            << afc::cli::format_metrics(replay.result.metrics, replay.cost);
+  std::cout << "afc simulate: " << params << " (scheme " << replay.frozen.scheme;
+  if (replay.frozen.scenario.contains("example")) {
+    std::cout << ", example " << replay.frozen.scenario["example"].get<std::string>() << ", case "
+              << replay.frozen.scenario["case"].get<std::string>();
+  } else if (replay.frozen.scheme == "gp_robust_fnn") {
+    std::cout << ", "
+              << afc::io::parameters<afc::runtime::GpRobustFnnParams>(replay.frozen).rule_count()
+              << " rules";
+  }
+  std::cout << ")\n" << afc::cli::format_metrics(replay.result.metrics, replay.cost);
   if (!trace_path.empty()) {
     afc::io::write_file_atomically(trace_path, replay.result.trace.to_csv());
     std::cout << "wrote " << trace_path << "\n";
@@ -199,7 +206,9 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand(
       "simulate",
       "Replay a frozen controller on the scenario it was tuned on and print its metrics.\n"
-      "PARAMS is a gp_robust_fnn frozen file written by afc tune or afc design.\n"
+      "PARAMS is a frozen file written by afc tune or afc design: a gp_robust_fnn file replays on\n"
+      "the plant and scenario it carries; a seed example's file (any scheme) on its example's\n"
+      "case 0 with the values it records, after checking they give exactly the file's controller.\n"
       "Exit code 0: the replay finished; 1: it diverged; 2: bad input.\n"
       "Example: afc simulate out/params.afc.json --trace replay.csv");
   simulate->add_option("params", params, "frozen parameter file (*.afc.json)")->required();
@@ -278,11 +287,25 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--plots", reproduce_plots, "also draw the paper's figures as PNG (gnuplot)");
   reproduce->add_flag("--list", reproduce_list, "list the registered reproductions");
 
+  std::string report_dir, report_out;
+  CLI::App* report_command = app.add_subcommand(
+      "report",
+      "Draw the report of an afc tune output directory again from the files the run left there\n"
+      "(params.afc.json, trace.csv and, when present, convergence.csv, trace_paper.csv,\n"
+      "summary.txt): the figures as SVG and PNG (tracking, error, control input with its bound,\n"
+      "parameter norms with the projection bounds, convergence) and one self-contained\n"
+      "report.html. Writes into DIR unless --out names another directory.\n"
+      "Exit code 0: written; 1: gnuplot failed; 2: bad input (missing or malformed files).\n"
+      "Example: afc tune examples/seed000_pendulum/tune.yaml --out out && afc report out");
+  report_command->add_option("dir", report_dir, "the --out directory of an afc tune run")
+      ->required();
+  report_command->add_option("--out", report_out, "write the figures and page here instead");
+
   CLI::App* list = app.add_subcommand(
       "list",
       "List the registered schemes, the plants, the optimisers (NLopt's derivative-free ones,\n"
       "ipopt, ipopt_fd, ceres_lm) with their parameters, the seed tuning examples with their\n"
-      "parameters and the reproductions, on standard output. No input; exit code 0.\n"
+      "parameters and the reproductions, on standard output. No input. Exit code 0.\n"
       "Example: afc list");
 
   std::string design_config, design_out = "out";
@@ -319,6 +342,10 @@ int main(int argc, char** argv) {
       return afc::cli::run_solve(equation, problem, std::cout, std::cerr);
     if (*verify)
       return run_verify(verify_params);
+    if (*report_command) {
+      afc::cli::report_tune_directory(report_dir, report_out, std::cout);
+      return afc::cli::kExitOk;
+    }
     if (*exporter)
       return run_export(export_params, export_format, export_out, export_name);
     if (*design) {

@@ -36,9 +36,18 @@ std::string shell_quoted(const std::string& text) {
   return out + "'";
 }
 
+// Where a line is drawn: every digit.
+std::string position(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+// Six significant digits: what a legend needs (the exact values are in the summary table).
 std::string number(double v) {
   std::ostringstream out;
-  out.precision(10);
+  out.precision(6);
   out << v;
   return out.str();
 }
@@ -105,8 +114,8 @@ class FigureBuilder {
 };
 
 std::string bound_lines(double value, const std::string& label, const std::string& colour) {
-  return ", " + number(value) + " with lines lw 1.2 dt 4 lc rgb " + quoted(colour) + " title " +
-         quoted(label + " = ±" + number(value)) + ", " + number(-value) +
+  return ", " + position(value) + " with lines lw 1.2 dt 4 lc rgb " + quoted(colour) + " title " +
+         quoted(label + " = ±" + number(value)) + ", " + position(-value) +
          " with lines lw 1.2 dt 4 lc rgb " + quoted(colour) + " notitle";
 }
 
@@ -173,7 +182,7 @@ std::vector<FigureSpec> figure_specs(const RunFigures& run) {
       caption += " with the projection bounds ζ m_θ (dotted)";
       for (std::size_t k = 0; k < run.parameter_bounds.size() && static_cast<int>(k) < blocks;
            ++k) {
-        plot << ", " << number(run.parameter_bounds[k]) << " with lines lw 2 dt 3 lc " << k + 1
+        plot << ", " << position(run.parameter_bounds[k]) << " with lines lw 2 dt 3 lc " << k + 1
              << " title "
              << quoted("ζ m_{θ" + std::to_string(k) + "} = " + number(run.parameter_bounds[k]));
       }

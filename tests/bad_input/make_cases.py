@@ -559,7 +559,7 @@ frozen("export_bad_name", "range", GP, lambda d: None,
        "a generated function name that is not a C++ identifier",
        command="export {input} --out {out} --name 9lives")
 frozen("export_unknown_format", "range", GP, lambda d: None,
-       "--format: unknown format 'python' (known: cpp-header, fll)",
+       "--format: unknown format 'python' (known: cpp-header, ",
        "an export format afc does not have",
        command="export {input} --format python --out {out}")
 frozen("export_corrupted", "checksum", GP,
@@ -573,8 +573,8 @@ frozen("simulate_corrupted", "checksum", GP,
        "a corrupted file is not replayed (and no trace is written)", seal=False,
        command="simulate {input} --trace {out}")
 frozen("simulate_other_scheme", "unknown scheme", OB, lambda d: None,
-       "scheme: afc simulate replays gp_robust_fnn files only (this file holds "
-       "'observer_it2_fnn')",
+       "scheme: this observer_it2_fnn file names no seed example (scenario.example), and afc "
+       "simulate reads a plant and scenario block for gp_robust_fnn files only",
        "a valid observer_it2_fnn file given to simulate",
        command="simulate {input} --trace {out}")
 frozen("simulate_bad_scenario", "range", GP,

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/scenario.hpp"
 #include "afc/design/sim/signal.hpp"
 #include "afc/design/sim/simulator.hpp"
+#include "afc/examples/paper_parameters.hpp"
 #include "afc/runtime/faults.hpp"
+#include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
 
 namespace afc::design {
 namespace {
@@ -132,6 +135,29 @@ TEST(SimulatorMetrics, ControllersWithoutAnEstimateReportNoObserverError) {
   EXPECT_EQ(r.metrics.observer_samples, 0);
   EXPECT_EQ(r.metrics.max_observer_error, 0.0);
   EXPECT_EQ(r.metrics.rms_observer_error, 0.0);
+}
+
+TEST(SimulatorMetrics, Seed002ObserverErrorIsMeasuredEverySample) {
+  // Seed 002 exposes x_hat = y_m - e_hat; the simulator compares it with the true state at
+  // every sample. Its observer starts away from x and converges (the paper: "x_hat catches up
+  // with x"), so the RMS error over the run is well below the largest (initial) one.
+  const InvertedPendulum plant(InvertedPendulumParams{});
+  runtime::HybridPetriFnnController<double> controller(examples::seed002_case1_params(0.3));
+  Scenario s;
+  s.duration = 5.0;
+  s.plant_step = 1e-3;
+  s.sample_time = 1e-3;
+  s.initial_state = Eigen::Vector2d(0.2, 0.0);
+  s.references = {Signal::sum({{Signal::Shape::kSine, 0.1, 0.5, 0.0, 0.0},
+                               {Signal::Shape::kSine, 0.1, 1.0, M_PI / 2, 0.0}})};
+  s.transient = 1.0;
+  const Metrics m = simulate(plant, controller, s).metrics;
+  ASSERT_FALSE(m.diverged);
+  EXPECT_EQ(m.observer_samples, m.controller_samples);
+  EXPECT_EQ(m.controller_samples, 5000);
+  EXPECT_GT(m.max_observer_error, 0.0);
+  EXPECT_TRUE(std::isfinite(m.max_observer_error));
+  EXPECT_LT(m.rms_observer_error, 0.5 * m.max_observer_error);
 }
 
 TEST(ReferenceModel, SecondOrderStepResponseIsTheClosedForm) {

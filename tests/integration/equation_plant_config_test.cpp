@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "config.hpp"
 #include "test_support.hpp"
 
 namespace afc::cli {
@@ -14,14 +15,14 @@ namespace {
 
 // Seed 000 eq. (51) with the constants of quick_tune.yaml, as a user writes it (the sign
 // convention of seed 002 eq. (39)).
-const char* kPendulumEquations = R"(plant:
+const char* kPendulumEquations = R"yaml(plant:
   type: equations
   order: 2
   states: [x1, x2]
   constants: {m: 0.1, mc: 1.0, l: 0.5, g: 9.8}
   f: "(g*sin(x1) - m*l*x2^2*cos(x1)*sin(x1)/(mc+m)) / (l*(4/3 - m*cos(x1)^2/(mc+m)))"
   g: "(cos(x1)/(mc+m)) / (l*(4/3 - m*cos(x1)^2/(mc+m)))"
-)";
+)yaml";
 
 // tests/data/quick_tune.yaml with its plant section replaced by `plant`.
 std::string quick_tune_with_plant(const std::string& plant) {
@@ -68,6 +69,23 @@ TEST(EquationPlantConfig, TunesToTheCostOfTheBuiltInPendulumAndReplays) {
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
 }
 
+// The worked example stays a valid config (its tuning run is left to the user: a few seconds).
+TEST(EquationPlantConfig, DuffingExampleLoads) {
+  const TuneConfig config =
+      load_tune_config(test::source_path("examples/custom_plant_equations/tune.yaml"));
+  ASSERT_EQ(config.problem.plant->state_dimension(), 2);
+  // x'' = -delta v - alpha x - beta x^3 + gamma cos(w t) + u at x = 1, v = 0.5, t = 2.
+  const double x[] = {1.0, 0.5}, u = 0.25;
+  design::PlantInput in;
+  in.t = 2.0;
+  in.u = &u;
+  double dx[2];
+  config.problem.plant->derivative(x, in, dx);
+  EXPECT_EQ(dx[0], 0.5);
+  EXPECT_NEAR(dx[1], -0.3 * 0.5 + 1.0 - 1.0 + 0.5 * std::cos(2.4) + 0.25, 1e-15);
+  EXPECT_EQ(config.plant_json["states"], nlohmann::json::array({"x", "v"}));
+}
+
 TEST(EquationPlantConfig, BadEquationsAreRefusedWithFieldAndReason) {
   test::ScratchDir dir("equations-bad");
   const auto expect_error = [&](const std::string& text, const std::string& message) {
@@ -76,7 +94,9 @@ TEST(EquationPlantConfig, BadEquationsAreRefusedWithFieldAndReason) {
     const test::CommandResult r = test::run_afc(
         "tune '" + config.string() + "' --out '" + (dir.path() / "out").string() + "'", dir);
     EXPECT_EQ(r.exit_code, 2) << message;
-    EXPECT_NE(r.err.find("error: " + config.string() + ": " + message), std::string::npos) << r.err;
+    // error: FILE[:LINE:COLUMN]: FIELD: reason (the line and column of the YAML node).
+    EXPECT_EQ(r.err.rfind("error: " + config.string() + ":", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(": " + message), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "params.afc.json"));
   };
   const std::string good = quick_tune_with_plant(kPendulumEquations);

@@ -2,6 +2,8 @@
 // browser loads without errors and on which every figure is shown. The page is rendered by
 // headless Chromium (Debian's `chromium`); the page's own script writes what it saw into
 // #afc-report-status, which --dump-dom returns.
+#include "report.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,7 +12,6 @@
 
 #include "afc/io/atomic_file.hpp"
 #include "integration/test_support.hpp"
-#include "report.hpp"
 
 namespace afc::cli {
 namespace {
@@ -67,19 +68,30 @@ std::set<std::string> listed_figures(const std::string& html) {
   return names;
 }
 
-// The page loads nothing: every src is a data: URI and there is no link, stylesheet or frame.
+// The page loads nothing: every src is a data: URI, every href a fragment, and there is no link,
+// frame or CSS url(). (A plain scan: the data: URIs are too long for std::regex.)
 void expect_self_contained(const std::string& html) {
-  const std::regex source("(src|href)=\"([^\"]*)\"");
-  for (std::sregex_iterator it(html.begin(), html.end(), source), last; it != last; ++it) {
-    const std::string attribute = (*it)[1], value = (*it)[2];
-    if (attribute == "src")
-      EXPECT_EQ(value.rfind("data:image/", 0), 0u) << value.substr(0, 80);
-    else
-      EXPECT_EQ(value.rfind("#", 0), 0u) << value;
+  for (const std::string attribute : {" src=\"", " href=\""}) {
+    for (std::size_t at = html.find(attribute); at != std::string::npos;
+         at = html.find(attribute, at + 1)) {
+      const std::string value = html.substr(at + attribute.size(), 40);
+      if (attribute == " src=\"")
+        EXPECT_EQ(value.rfind("data:image/", 0), 0u) << value;
+      else
+        EXPECT_EQ(value.rfind("#", 0), 0u) << value;
+    }
   }
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("<iframe"), std::string::npos);
   EXPECT_EQ(html.find("url("), std::string::npos);
+}
+
+// The opening tag that starts with `start` (empty when absent).
+std::string opening_tag(const std::string& html, const std::string& start) {
+  const std::size_t at = html.find(start);
+  if (at == std::string::npos)
+    return "";
+  return html.substr(at, html.find('>', at) - at + 1);
 }
 
 // Renders the page and checks the page's verdict: every listed figure shown, no error.
@@ -94,20 +106,19 @@ void expect_every_figure_shown(const fs::path& page, const std::set<std::string>
   for (const auto& name : expected)
     EXPECT_TRUE(listed.count(name)) << name << " is not listed in the summary";
   const std::string dom = rendered_dom(page, scratch);
+  const std::size_t at = dom.find("<p id=\"afc-report-status\">");
+  ASSERT_NE(at, std::string::npos) << dom.substr(0, 2000);
+  const std::string line = dom.substr(at, dom.find("</p>", at) - at);
   std::smatch status;
-  ASSERT_TRUE(std::regex_search(
-      dom, status,
-      std::regex("<p id=\"afc-report-status\">figures: ([0-9]+) of ([0-9]+) shown; errors: "
-                 "([^<]*)</p>")))
-      << "no status written by the page's script:\n"
-      << dom.substr(0, 2000);
+  ASSERT_TRUE(std::regex_search(line, status,
+                                std::regex("figures: ([0-9]+) of ([0-9]+) shown; errors: (.*)$")))
+      << "no status written by the page's script: " << line;
   EXPECT_EQ(status[3].str(), "none");
   EXPECT_EQ(std::stoul(status[1].str()), listed.size());
   EXPECT_EQ(std::stoul(status[2].str()), listed.size());
   for (const auto& name : listed) {
-    EXPECT_TRUE(std::regex_search(dom, std::regex("<figure id=\"fig-" + name +
-                                                  "\"[^>]*data-shown=\"yes\"")))
-        << name << " was not shown";
+    const std::string tag = opening_tag(dom, "<figure id=\"fig-" + name + "\"");
+    EXPECT_NE(tag.find("data-shown=\"yes\""), std::string::npos) << name << ": " << tag;
   }
 }
 
@@ -137,10 +148,9 @@ TEST(Report, TuneReportIsSelfContainedAndShowsEveryFigure) {
 TEST(Report, SimulateReportOfTheTunedFileShowsEveryFigure) {
   const test::ScratchDir scratch("report-simulate");
   const fs::path config = tiny_tune_config(scratch), out = scratch.path() / "out";
-  ASSERT_EQ(
-      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch)
-          .exit_code,
-      0);
+  ASSERT_EQ(test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch)
+                .exit_code,
+            0);
   const fs::path report = scratch.path() / "replay";
   const test::CommandResult r = test::run_afc(
       "simulate '" + (out / "params.afc.json").string() + "' --report '" + report.string() + "'",
@@ -160,9 +170,13 @@ TEST(Report, TextIsEscapedAndBase64MatchesRfc4648) {
   EXPECT_EQ(html_escaped("<a href=\"x\">&'</a>"),
             "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
   // RFC 4648, section 10.
-  const std::pair<const char*, const char*> vectors[] = {
-      {"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},        {"foo", "Zm9v"},
-      {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
   for (const auto& [plain, encoded] : vectors)
     EXPECT_EQ(base64_encoded(plain), encoded) << plain;
   EXPECT_EQ(base64_encoded(std::string("\xff\x00\x80", 3)), "/wCA");

@@ -18,55 +18,22 @@
 #include "afc/tuning/checkpoint.hpp"
 #include "afc/tuning/ipopt_search.hpp"
 #include "afc/tuning/least_squares_search.hpp"
+#include "checkpoint_test_files.hpp"
 
 namespace afc::tuning {
 namespace {
 
-namespace fs = std::filesystem;
-
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("afc-backend-checkpoint-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+using test::first_lines;
+using test::read_text;
+using test::same_bits;
+using test::ScratchDir;
+using test::write_text;
 
 int line_count(const std::string& text) {
   int n = 0;
   for (char c : text)
     n += c == '\n';
   return n;
-}
-
-// The header and the first `entries` complete lines of a log.
-std::string first_lines(const std::string& text, int entries) {
-  std::size_t at = 0;
-  for (int line = 0; line <= entries; ++line)
-    at = text.find('\n', at) + 1;
-  return text.substr(0, at);
-}
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
 void expect_identical(const SearchResult& a, const SearchResult& b) {
@@ -172,7 +139,7 @@ class GradientBackendResume : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(GradientBackendResume, ResumedFromAnyCutEqualsTheUninterruptedSearchBitForBit) {
-  ScratchDir dir(GetParam());
+  ScratchDir dir(std::string("backend-") + GetParam());
   Counted plain_calls;
   const SearchResult unlogged = run("", false, plain_calls);
   Counted full_calls;
@@ -211,7 +178,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, GradientBackendResume,
                          ::testing::Values("ipopt", "ipopt_fd", "ceres_lm"));
 
 TEST(GradientBackendCheckpoint, LogOfAnotherSearchOrThatTheSearchLeavesIsRefused) {
-  ScratchDir dir("refused");
+  ScratchDir dir("backend-refused");
   Counted n;
   run_ipopt(true, dir.file("ipopt.jsonl"), false, n);
   const std::string text = read_text(dir.file("ipopt.jsonl"));
@@ -250,7 +217,7 @@ TEST(GradientBackendCheckpoint, NonFiniteValuesReadBackAsTheyWere) {
   e.values = {1.0, -0.0, 2.5};
   e.kind = "residuals";
   e.outputs = {std::nan(""), INFINITY, -INFINITY, 0.1};
-  ScratchDir dir("non-finite");
+  ScratchDir dir("backend-non-finite");
   CheckpointHeader h;
   h.algorithm = "ceres_lm";
   h.max_evaluations = 5;

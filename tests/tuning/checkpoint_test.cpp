@@ -20,41 +20,18 @@
 #include "afc/io/input_error.hpp"
 #include "afc/tuning/bounded_search.hpp"
 #include "afc/tuning/progress_line.hpp"
+#include "checkpoint_test_files.hpp"
 
 namespace afc::tuning {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("afc-checkpoint-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
+using test::first_lines;
+using test::read_text;
+using test::same_bits;
+using test::ScratchDir;
+using test::write_text;
 
 // Three parameters, two on log scales, and a smooth cost with its minimum inside the box at
 // (2, 0.3, 40): a search that takes dozens of evaluations, cheap enough to run many times.
@@ -79,14 +56,6 @@ SearchOptions options_for(const std::string& algorithm, const std::string& log_p
   o.checkpoint.path = log_path;
   o.checkpoint.source_sha256 = "0123abcd";
   return o;
-}
-
-// The header and the first `entries` complete lines of a log.
-std::string first_lines(const std::string& text, int entries) {
-  std::size_t at = 0;
-  for (int line = 0; line <= entries; ++line)
-    at = text.find('\n', at) + 1;
-  return text.substr(0, at);
 }
 
 void expect_identical(const SearchResult& a, const SearchResult& b) {

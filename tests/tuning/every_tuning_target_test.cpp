@@ -113,6 +113,7 @@ TEST_P(EveryTuningTarget, EveryCornerOfTheBoxIsAControllerOrACleanRefusal) {
   }
   for (auto& t : pool)
     t.join();
+  unsigned valid = 0;
   for (unsigned c = 0; c < corners; ++c) {
     const afc::tuning::TargetEvaluation& e = results[c];
     ASSERT_TRUE(std::isfinite(e.cost)) << "corner " << c;
@@ -120,12 +121,15 @@ TEST_P(EveryTuningTarget, EveryCornerOfTheBoxIsAControllerOrACleanRefusal) {
       EXPECT_FALSE(e.failure.empty()) << "corner " << c;
       continue;
     }
+    ++valid;
     EXPECT_TRUE(std::isfinite(e.runs[0].metrics.ise) || e.runs[0].metrics.diverged)
         << "corner " << c;
     // A valid controller freezes into a file the loader accepts (certificate recomputed).
     EXPECT_NO_THROW(afc::io::parse(afc::io::serialise(target->freeze(points[c])), "corner"))
         << "corner " << c;
   }
+  // The parametrisations make every corner a controller (divergence is priced, not refused).
+  EXPECT_EQ(valid, corners);
 }
 
 // At the paper's values and at a point between them and the centre of the box: two evaluations

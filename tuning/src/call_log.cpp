@@ -1,6 +1,7 @@
 #include "call_log.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 #include "afc/io/input_error.hpp"
 
@@ -102,6 +103,29 @@ void CallLog::check_log_used_up() const {
                          "the search diverges from the log at entry " + std::to_string(next_ + 1) +
                              " (it ended after " + std::to_string(next_) +
                              " calls, the log holds " + std::to_string(replay_.size()) + ")");
+  }
+}
+
+void validate_box_and_start(const std::vector<TunableParameter>& parameters,
+                            const std::vector<double>& initial) {
+  if (parameters.empty())
+    throw std::invalid_argument("parameters: nothing to tune");
+  for (const auto& p : parameters) {
+    const std::string why = p.validate();
+    if (!why.empty())
+      throw std::invalid_argument("parameters." + p.name + ": " + why);
+  }
+  if (initial.size() != parameters.size()) {
+    throw std::invalid_argument("initial: " + std::to_string(initial.size()) + " values for " +
+                                std::to_string(parameters.size()) + " parameters");
+  }
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    const TunableParameter& p = parameters[i];
+    if (!(initial[i] >= p.lower && initial[i] <= p.upper)) {
+      throw std::invalid_argument("initial." + p.name + ": " + std::to_string(initial[i]) +
+                                  " is outside [" + std::to_string(p.lower) + ", " +
+                                  std::to_string(p.upper) + "]");
+    }
   }
 }
 

@@ -1,10 +1,10 @@
-// The checkpoint log of the gradient-based back ends (minimize_ipopt, minimize_least_squares):
-// every call they make of the user's functions (cost, gradient, residuals, constraints) goes
-// through a CallLog, which appends it to the log (checkpoint.hpp) or, on resume, answers it from
-// the log. The back ends are deterministic given the same answers, so a resumed search asks for
-// the logged calls in the logged order and then continues live where the log ends: its result is
-// the uninterrupted search's, bit for bit. (minimize_bounded has its own replay, which also
-// replays its wall-time budget.)
+// What the gradient-based back ends (minimize_ipopt, minimize_least_squares) share: the checks of
+// their box and start, and their checkpoint log: every call they make of the user's functions
+// (cost, gradient, residuals, constraints) goes through a CallLog, which appends it to the log
+// (checkpoint.hpp) or, on resume, answers it from the log. The back ends are deterministic given
+// the same answers, so a resumed search asks for the logged calls in the logged order and then
+// continues live where the log ends: its result is the uninterrupted search's, bit for bit.
+// (minimize_bounded has its own replay, which also replays its wall-time budget.)
 #pragma once
 
 #include <algorithm>
@@ -57,6 +57,12 @@ class CallLog {
   double elapsed_before_ = 0.0;
   std::chrono::steady_clock::time_point live_since_;
 };
+
+/// Throws std::invalid_argument("parameters...: reason" / "initial...: reason") unless the
+/// parameters are valid and `initial` has one value per parameter inside its bounds (what every
+/// back end needs of its box and start).
+void validate_box_and_start(const std::vector<TunableParameter>& parameters,
+                            const std::vector<double>& initial);
 
 /// The number as the header's settings text shows it (17 significant digits).
 std::string setting(const std::string& name, double value);

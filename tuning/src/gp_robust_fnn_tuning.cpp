@@ -16,6 +16,7 @@
 #include "afc/tuning/cost_gradient.hpp"
 #include "afc/tuning/ipopt_search.hpp"
 #include "afc/tuning/least_squares_search.hpp"
+#include "afc/tuning/warm_start.hpp"
 
 namespace afc::tuning {
 
@@ -89,6 +90,10 @@ Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& val
   }
   try {
     out.design = design::design_gp_robust_fnn(spec);
+    if (problem.initial_consequents.size() > 0) {
+      out.design.params.initial_consequents = problem.initial_consequents;
+      runtime::GpRobustFnnController<double>::validate(out.design.params);
+    }
   } catch (const std::exception& e) {
     out.failure = e.what();
     out.cost = 2.0 * problem.weights.divergence_penalty;
@@ -202,6 +207,7 @@ SearchResult search_with_ipopt(const TuningProblem& problem, const std::vector<d
                                const CostFunction& cost, bool exact_gradient) {
   IpoptOptions options;
   options.max_evaluations = problem.search.max_evaluations;
+  options.checkpoint = problem.search.checkpoint;
   GradientFunction gradient;
   if (exact_gradient) {
     gradient = [&](const std::vector<double>& values) {
@@ -277,6 +283,7 @@ SearchResult search_with_levenberg_marquardt(const TuningProblem& problem,
   };
   LeastSquaresOptions options;
   options.max_evaluations = problem.search.max_evaluations;
+  options.checkpoint = problem.search.checkpoint;
   SearchResult result = minimize_least_squares(problem.parameters, initial, residuals, options);
   // Rank the result by the tuner's own cost, like every other back end.
   result.best_cost = evaluate(problem, result.best_values).cost;
@@ -288,6 +295,12 @@ SearchResult search_with_levenberg_marquardt(const TuningProblem& problem,
 TuningOutcome tune(const TuningProblem& problem) {
   if (!problem.plant)
     throw std::invalid_argument("plant: missing");
+  if (problem.warm_start == WarmStart::kIdentification) {
+    TuningProblem warmed = problem;
+    warmed.warm_start = WarmStart::kNone;
+    warmed.initial_consequents = identify_consequent_warm_start(problem).consequents;
+    return tune(warmed);
+  }
   design::Scenario scenario = problem.scenario;
   scenario.sample_time = problem.spec.base.sample_time;
   const std::string why = scenario.validate(*problem.plant);

@@ -382,25 +382,7 @@ std::string describe(Ipopt::ApplicationReturnStatus status) {
 
 void validate(const std::vector<TunableParameter>& parameters, const std::vector<double>& initial,
               const CostFunction& cost, const IpoptOptions& options) {
-  if (parameters.empty())
-    throw std::invalid_argument("parameters: nothing to tune");
-  for (const auto& p : parameters) {
-    const std::string why = p.validate();
-    if (!why.empty())
-      throw std::invalid_argument("parameters." + p.name + ": " + why);
-  }
-  if (initial.size() != parameters.size()) {
-    throw std::invalid_argument("initial: " + std::to_string(initial.size()) + " values for " +
-                                std::to_string(parameters.size()) + " parameters");
-  }
-  for (std::size_t i = 0; i < initial.size(); ++i) {
-    const TunableParameter& p = parameters[i];
-    if (!(initial[i] >= p.lower && initial[i] <= p.upper)) {
-      throw std::invalid_argument("initial." + p.name + ": " + std::to_string(initial[i]) +
-                                  " is outside [" + std::to_string(p.lower) + ", " +
-                                  std::to_string(p.upper) + "]");
-    }
-  }
+  detail::validate_box_and_start(parameters, initial);
   if (!cost)
     throw std::invalid_argument("cost: no function given");
   if (options.max_evaluations < 1)

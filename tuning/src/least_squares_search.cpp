@@ -254,25 +254,7 @@ class StopWhenAsked final : public ceres::IterationCallback {
 
 void validate(const std::vector<TunableParameter>& parameters, const std::vector<double>& initial,
               const ResidualFunction& residuals, const LeastSquaresOptions& options) {
-  if (parameters.empty())
-    throw std::invalid_argument("parameters: nothing to tune");
-  for (const auto& p : parameters) {
-    const std::string why = p.validate();
-    if (!why.empty())
-      throw std::invalid_argument("parameters." + p.name + ": " + why);
-  }
-  if (initial.size() != parameters.size()) {
-    throw std::invalid_argument("initial: " + std::to_string(initial.size()) + " values for " +
-                                std::to_string(parameters.size()) + " parameters");
-  }
-  for (std::size_t i = 0; i < initial.size(); ++i) {
-    const TunableParameter& p = parameters[i];
-    if (!(initial[i] >= p.lower && initial[i] <= p.upper)) {
-      throw std::invalid_argument("initial." + p.name + ": " + std::to_string(initial[i]) +
-                                  " is outside [" + std::to_string(p.lower) + ", " +
-                                  std::to_string(p.upper) + "]");
-    }
-  }
+  detail::validate_box_and_start(parameters, initial);
   if (!residuals)
     throw std::invalid_argument("residuals: no function given");
   const int minimum = 1 + 2 * static_cast<int>(parameters.size());

@@ -9,12 +9,12 @@ namespace afc::tuning {
 
 struct TuningAlgorithm {
   std::string name;         ///< as written in configs, e.g. "LN_BOBYQA" or "ipopt"
-  bool derivative_free;     ///< NLopt's LN_* / GN_* (minimize_bounded; checkpointed, resumable)
+  bool derivative_free;     ///< NLopt's LN_* / GN_* (minimize_bounded)
   std::string description;  ///< one line
 };
 
 /// The gradient-based back ends of afc-tune configs (gp_robust_fnn only): ipopt, ipopt_fd,
-/// ceres_lm. They write no checkpoint log.
+/// ceres_lm. Like the NLopt ones they write the checkpoint log and resume from it.
 const std::vector<TuningAlgorithm>& gradient_tuning_algorithms();
 
 /// Every derivative-free NLopt algorithm this NLopt has (is_derivative_free_algorithm), in

@@ -63,6 +63,12 @@ enum class Aggregation {
   kCvar,   ///< conditional value at risk: the mean of the worst ceil(alpha N) cases
 };
 
+/// Where the search's initial consequents theta(0) come from.
+enum class WarmStart {
+  kNone,            ///< the design's random draw (seed 000's Design Algorithm, Step 4)
+  kIdentification,  ///< least squares on a run of the configured controller (warm_start.hpp)
+};
+
 struct TuningProblem {
   std::shared_ptr<const design::Plant> plant;  ///< the nominal case (the one a replay shows)
   design::Scenario scenario;                   ///< sample_time is taken from spec.base.sample_time
@@ -74,6 +80,10 @@ struct TuningProblem {
   design::GpRobustFnnSpec spec;
   std::vector<TunableParameter> parameters;
   CostWeights weights;
+  /// tune() with kIdentification identifies initial_consequents first, then searches with them.
+  WarmStart warm_start = WarmStart::kNone;
+  /// Non-empty: every candidate's theta(0) (h x (n + 2)) in place of the design's draw.
+  Eigen::MatrixXd initial_consequents;
   /// Passed to minimize_bounded as is (budgets, checkpoint, stop flag, progress), except
   /// feasible_below, which tune() sets to divergence_penalty / 2.
   SearchOptions search;
@@ -116,7 +126,7 @@ struct TuningOutcome {
 /// checkpoint log, --resume and signal handling), "ipopt" (exact AD gradients of the simulated
 /// cost, cost_gradient.hpp; central differences where the run is priced by a penalty),
 /// "ipopt_fd" (Ipopt with finite differences) and "ceres_lm" (Levenberg-Marquardt on the nominal
-/// run's error series). The last three do not write a checkpoint log.
+/// run's error series). All write problem.search.checkpoint's log and resume from it.
 bool is_tuning_algorithm(const std::string& name);
 
 /// Validates the problem (throws std::invalid_argument "FIELD: reason"), then searches.

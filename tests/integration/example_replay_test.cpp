@@ -1,0 +1,107 @@
+// afc simulate on seed examples' frozen files (any scheme), and afc report on a tune directory.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "afc/io/atomic_file.hpp"
+#include "afc/io/frozen_file.hpp"
+#include "integration/test_support.hpp"
+
+namespace afc {
+namespace {
+
+// Tunes seed 002's example with 3 evaluations per stage into DIR/out.
+std::filesystem::path tiny_example_tune(const test::ScratchDir& scratch) {
+  std::string text =
+      io::read_file(test::source_path("examples/seed002_pendulum_alpha_sweep/tune.yaml"));
+  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 3");
+  const auto config = scratch.path() / "tune.yaml";
+  test::write_text(config, text);
+  const auto out = scratch.path() / "out";
+  const test::CommandResult r =
+      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return out;
+}
+
+double printed_cost(const std::string& out) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(out, m, std::regex("cost: ([-+0-9.eE]+)"))) << out;
+  return m.empty() ? -1.0 : std::strtod(m[1].str().c_str(), nullptr);
+}
+
+TEST(ExampleReplay, SimulateReproducesTheTunedCaseZeroCostExactly) {
+  const test::ScratchDir scratch("example-replay");
+  const auto out = tiny_example_tune(scratch);
+  const auto params = out / "params.afc.json";
+  const test::CommandResult r = test::run_afc("simulate '" + params.string() + "'", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("scheme hybrid_petri_fnn, example seed002_pendulum"), std::string::npos)
+      << r.out;
+  const nlohmann::json frozen = nlohmann::json::parse(test::read_text(params));
+  const double tuned_case0 = frozen.at("provenance").at("tuned_case_costs").at(0).get<double>();
+  // 17 significant digits are printed, so the replay's cost reads back as the same double.
+  EXPECT_EQ(printed_cost(r.out), tuned_case0);
+}
+
+TEST(ExampleReplay, ValuesThatDoNotGiveTheFilesControllerAreRefused) {
+  const test::ScratchDir scratch("example-replay-edited");
+  const auto out = tiny_example_tune(scratch);
+  io::FrozenFile frozen = io::load_frozen_file((out / "params.afc.json").string());
+  // A consistent file (valid checksum) whose recorded values are not those of its controller.
+  frozen.provenance["tuned_values"]["rho"] = 77.0;
+  const auto edited = scratch.path() / "edited.afc.json";
+  io::write_file_atomically(edited.string(), io::serialise(frozen));
+  const test::CommandResult r = test::run_afc("simulate '" + edited.string() + "'", scratch);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("provenance.tuned_values"), std::string::npos) << r.err;
+}
+
+TEST(ExampleReplay, DesignedFileOfAnotherSchemeReplays) {
+  const test::ScratchDir scratch("example-replay-design");
+  const auto out = scratch.path() / "design";
+  const test::CommandResult d =
+      test::run_afc("design '" + test::source_path("examples/seed004_two_link_robot/tune.yaml") +
+                        "' --out '" + out.string() + "'",
+                    scratch);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const test::CommandResult r =
+      test::run_afc("simulate '" + (out / "params.afc.json").string() + "'", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("scheme mimo_regularised_fuzzy"), std::string::npos) << r.out;
+  // The paper's controller at u_M = 150 uses all of it on case 0 (docs/tuning-results.md).
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("max_abs_u: ([-+0-9.eE]+)"))) << r.out;
+  const double max_u = std::strtod(m[1].str().c_str(), nullptr);
+  EXPECT_LE(max_u, 150.0);
+  EXPECT_GT(max_u, 149.0);
+}
+
+TEST(ReportCommand, RedrawsTheReportOfATuneDirectoryAndRefusesOtherDirectories) {
+  const test::ScratchDir scratch("report-command");
+  const auto out = tiny_example_tune(scratch);
+  const auto page_dir = scratch.path() / "page";
+  const test::CommandResult r =
+      test::run_afc("report '" + out.string() + "' --out '" + page_dir.string() + "'", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* figure : {"tracking", "error", "control", "parameters", "convergence"}) {
+    EXPECT_TRUE(std::filesystem::exists(page_dir / (std::string(figure) + ".svg"))) << figure;
+  }
+  const std::string page = test::read_text(page_dir / "report.html");
+  EXPECT_NE(page.find("seed002_pendulum"), std::string::npos);
+
+  // A directory without a tune run's files: exit 2, the missing file named, nothing written.
+  const auto empty = scratch.path() / "empty";
+  std::filesystem::create_directories(empty);
+  const test::CommandResult bad = test::run_afc("report '" + empty.string() + "'", scratch);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("params.afc.json"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(empty / "report.html"));
+}
+
+}  // namespace
+}  // namespace afc
