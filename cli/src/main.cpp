@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Eigenvalues>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "afc/io/fll_export.hpp"
 #include "afc/io/header_export.hpp"
 #include "afc/io/input_error.hpp"
+#include "afc/runtime/math/companion.hpp"
 #include "commands.hpp"
 #include "csv_export.hpp"
 #include "design_command.hpp"
@@ -112,6 +114,17 @@ int run_simulate(const std::string& params, const std::string& trace_path,
   return replay.result.metrics.diverged ? afc::cli::kExitFailure : afc::cli::kExitOk;
 }
 
+// The largest alpha with Lambda^T P + P Lambda + 2 alpha P <= 0 for the file's own P: half the
+// smallest generalised eigenvalue of (W, P) with W = -(Lambda^T P + P Lambda), recomputed from
+// kappa and P (not from the stored Q). Positive exactly when P certifies Lambda as Hurwitz.
+double certified_decay_rate(const Eigen::VectorXd& kappa, const Eigen::MatrixXd& p) {
+  const Eigen::MatrixXd lambda = afc::runtime::companion_matrix(kappa);
+  const Eigen::MatrixXd w = -(lambda.transpose() * p + p * lambda);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> pencil(0.5 * (w + w.transpose()),
+                                                                         p, Eigen::EigenvaluesOnly);
+  return 0.5 * pencil.eigenvalues().minCoeff();
+}
+
 // Loading is the verification (checksum, schema, ranges, recomputed certificate); this prints what
 // was checked, with the recomputed figures.
 int run_verify(const std::string& params) {
@@ -137,6 +150,11 @@ int run_verify(const std::string& params) {
       "  certificate (recomputed): P and Q symmetric positive definite, relative residual of\n"
       "    Lambda^T P + P Lambda + Q = 0: %.3e (stored %.3e), lambda_min(P) stored %.6g\n",
       residual, certificate.relative_residual, certificate.p_min_eigenvalue);
+  std::printf(
+      "  LMI margin (recomputed): Lambda^T P + P Lambda + 2 alpha P <= 0 holds up to alpha = "
+      "%.10g\n"
+      "    (e^T P e decays at least like e^(-2 alpha t) on the nominal error dynamics)\n",
+      certified_decay_rate(c.kappa, c.lyapunov_p));
   std::printf("  initial consequents inside zeta * m_theta: yes (zeta = %g)\n", c.zeta);
   return afc::cli::kExitOk;
 }
@@ -237,7 +255,9 @@ int main(int argc, char** argv) {
   CLI::App* verify = app.add_subcommand(
       "verify",
       "Re-check a frozen file: checksum, schema, dimensions, ranges, and the Lyapunov certificate\n"
-      "recomputed from P, Q and kappa. Exit code 0 when sound, 2 with the reason otherwise.\n"
+      "recomputed from P, Q and kappa, with the LMI decay margin of P (the largest alpha with\n"
+      "Lambda^T P + P Lambda + 2 alpha P <= 0). Exit code 0 when sound, 2 with the reason\n"
+      "otherwise.\n"
       "Example: afc verify out/params.afc.json");
   verify->add_option("params", verify_params, "frozen parameter file (*.afc.json)")->required();
 

@@ -21,7 +21,7 @@ TEST_P(SubcommandHelp, ExitsZeroWithAnExample) {
 
 INSTANTIATE_TEST_SUITE_P(AllSubcommands, SubcommandHelp,
                          ::testing::Values("tune", "simulate", "solve", "verify", "export",
-                                           "reproduce", "list", "design"));
+                                           "reproduce", "list", "design", "report"));
 
 TEST(AfcCommandLine, UnknownSubcommandIsBadInput) {
   ScratchDir dir("help-unknown");

@@ -1,6 +1,7 @@
 // afc simulate on seed examples' frozen files (any scheme), and afc report on a tune directory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,28 @@ TEST(ReportCommand, RedrawsTheReportOfATuneDirectoryAndRefusesOtherDirectories) 
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("params.afc.json"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(empty / "report.html"));
+}
+
+TEST(VerifyCommand, PrintsTheLmiMarginOfTheFilesOwnP) {
+  // Seed 000 Example 2's design (the printed defaults): kappa = (1, 2), Q = 10 I, P = [15 5; 5 5].
+  // W = -(Lambda^T P + P Lambda) = 10 I, so alpha = 5 / lambda_max(P) = 5 / (10 + sqrt 50)
+  // = 1 - 1/sqrt 2.
+  const test::ScratchDir scratch("verify-margin");
+  const test::CommandResult defaults = test::run_afc("design --print-defaults", scratch);
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  const auto config = scratch.path() / "tune.yaml";
+  test::write_text(config, defaults.out);
+  const auto out = scratch.path() / "design";
+  const test::CommandResult d =
+      test::run_afc("design '" + config.string() + "' --out '" + out.string() + "'", scratch);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const test::CommandResult v =
+      test::run_afc("verify '" + (out / "params.afc.json").string() + "'", scratch);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(v.out, m, std::regex("holds up to alpha = ([-+0-9.eE]+)")))
+      << v.out;
+  EXPECT_NEAR(std::strtod(m[1].str().c_str(), nullptr), 1.0 - 1.0 / std::sqrt(2.0), 1e-9);
 }
 
 }  // namespace
