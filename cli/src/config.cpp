@@ -243,14 +243,16 @@ tuning::TunableParameter read_tunable(const JsonField& f) {
   f.require_only({"name", "min", "max", "scale"});
   tuning::TunableParameter p;
   p.name = f.at("name").string();
-  bool known = false;
+  bool known = tuning::is_path_tunable(p.name);
   for (const auto& n : tuning::tunable_names())
     known = known || n == p.name;
   if (!known) {
     std::string list;
     for (const auto& n : tuning::tunable_names())
       list += (list.empty() ? "" : ", ") + n;
-    f.at("name").fail("unknown tunable '" + p.name + "' (known: " + list + ")");
+    f.at("name").fail("unknown tunable '" + p.name + "' (known: " + list +
+                      ", or the path of a numeric field of the controller section, e.g. "
+                      "controller.memberships.inputs[0].width)");
   }
   p.lower = f.at("min").number();
   p.upper = f.at("max").number();
@@ -261,6 +263,54 @@ tuning::TunableParameter read_tunable(const JsonField& f) {
   if (!why.empty())
     f.fail(why);
   return p;
+}
+
+// "controller.memberships.inputs[0].width" -> /controller/memberships/inputs/0/width. Throws
+// std::invalid_argument with the reason for a malformed path.
+nlohmann::json::json_pointer path_pointer(const std::string& path) {
+  std::string pointer;
+  std::size_t k = 0;
+  while (k < path.size()) {
+    const std::size_t end = path.find_first_of(".[", k);
+    const std::string key = path.substr(k, end == std::string::npos ? end : end - k);
+    if (key.empty())
+      throw std::invalid_argument("'" + path + "' is not a field path (empty key)");
+    pointer += "/" + key;
+    k = end;
+    while (k != std::string::npos && k < path.size() && path[k] == '[') {
+      const std::size_t close = path.find(']', k);
+      const std::string index = close == std::string::npos ? "" : path.substr(k + 1, close - k - 1);
+      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos)
+        throw std::invalid_argument("'" + path + "' is not a field path (bad index)");
+      pointer += "/" + index;
+      k = close + 1;
+    }
+    if (k != std::string::npos && k < path.size()) {
+      if (path[k] != '.')
+        throw std::invalid_argument("'" + path + "' is not a field path");
+      ++k;
+    }
+  }
+  return nlohmann::json::json_pointer(pointer);
+}
+
+// The config's numeric value at `path` (a path tunable); fails on `item` when there is none.
+double configured_number(const nlohmann::json& tree, const std::string& path,
+                         const JsonField& item) {
+  nlohmann::json::json_pointer pointer;
+  try {
+    pointer = path_pointer(path);
+  } catch (const std::invalid_argument& e) {
+    item.at("name").fail(e.what());
+  }
+  if (!tree.contains(pointer)) {
+    item.at("name").fail("the config has no field " + path +
+                         " (write it with its starting value to tune it)");
+  }
+  const nlohmann::json& value = tree.at(pointer);
+  if (!value.is_number() || value.is_boolean())
+    item.at("name").fail(path + " is not a number in the config");
+  return value.get<double>();
 }
 
 }  // namespace
@@ -634,13 +684,43 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
       if (other.name == p.name)
         item.at("name").fail("'" + p.name + "' is listed twice");
     }
-    const double start = tuning::tunable_value(problem.spec, p.name);
+    const double start = tuning::is_path_tunable(p.name)
+                             ? configured_number(tree, p.name, item)
+                             : tuning::tunable_value(problem.spec, p.name);
     if (!(start >= p.lower && start <= p.upper)) {
       item.fail("the controller's value of " + p.name + " lies outside [min, max]");
     }
     if (p.name == "zeta" && (p.lower < 1.0 || p.upper > 2.0))
       item.fail("zeta must stay in [1, 2]");
     problem.parameters.push_back(p);
+  }
+  // Path tunables: each candidate's spec is read again from the controller section with its
+  // values written in, so every check of the config applies to it (a value the reader refuses
+  // makes an invalid candidate, priced as such, never a crash).
+  bool any_path = false;
+  for (const auto& p : problem.parameters)
+    any_path = any_path || tuning::is_path_tunable(p.name);
+  if (any_path) {
+    if (problem.search.algorithm == "ipopt") {
+      t.at("algorithm")
+          .fail(
+              "ipopt differentiates through the named tunables only; use ipopt_fd, ceres_lm or an "
+              "NLopt algorithm with path tunables");
+    }
+    const nlohmann::json configured = tree;
+    problem.configured_path_value = [configured](const std::string& name) {
+      return configured.at(path_pointer(name)).get<double>();
+    };
+    problem.spec_with_paths = [configured, path, order](const tuning::PathValues& values) {
+      nlohmann::json candidate = configured;
+      for (const auto& [name, value] : values)
+        candidate[path_pointer(name)] = value;
+      try {
+        return read_controller(JsonField(candidate.at("controller"), path, "controller"), order);
+      } catch (const io::InputError& e) {
+        throw std::invalid_argument(e.field() + ": " + e.reason());
+      }
+    };
   }
   // The starting design must be sound before anything runs (no output is written otherwise).
   try {

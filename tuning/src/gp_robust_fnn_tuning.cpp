@@ -53,6 +53,33 @@ double* tunable_slot(design::GpRobustFnnSpec& spec, const std::string& name) {
 }
 }  // namespace
 
+bool is_path_tunable(const std::string& name) {
+  return name.rfind("controller.", 0) == 0;
+}
+
+namespace {
+// The candidate's spec: path tunables first (the config reader rebuilds the spec with them), then
+// the named ones on top.
+design::GpRobustFnnSpec candidate_spec(const TuningProblem& problem,
+                                       const std::vector<double>& values) {
+  PathValues by_path;
+  for (std::size_t i = 0; i < problem.parameters.size(); ++i) {
+    if (is_path_tunable(problem.parameters[i].name))
+      by_path.emplace_back(problem.parameters[i].name, values[i]);
+  }
+  if (!by_path.empty() && !problem.spec_with_paths) {
+    throw std::invalid_argument(by_path.front().first +
+                                ": a path tunable needs the config reader's spec_with_paths");
+  }
+  design::GpRobustFnnSpec spec = by_path.empty() ? problem.spec : problem.spec_with_paths(by_path);
+  for (std::size_t i = 0; i < problem.parameters.size(); ++i) {
+    if (!is_path_tunable(problem.parameters[i].name))
+      set_tunable(spec, problem.parameters[i].name, values[i]);
+  }
+  return spec;
+}
+}  // namespace
+
 double tunable_value(const design::GpRobustFnnSpec& spec, const std::string& name) {
   return *tunable_slot(const_cast<design::GpRobustFnnSpec&>(spec), name);
 }
@@ -84,11 +111,8 @@ double price(const design::Metrics& metrics, const design::Scenario& scenario,
 Evaluation evaluate(const TuningProblem& problem, const std::vector<double>& values,
                     bool record_trace) {
   Evaluation out;
-  design::GpRobustFnnSpec spec = problem.spec;
-  for (std::size_t i = 0; i < problem.parameters.size(); ++i) {
-    set_tunable(spec, problem.parameters[i].name, values[i]);
-  }
   try {
+    const design::GpRobustFnnSpec spec = candidate_spec(problem, values);
     out.design = design::design_gp_robust_fnn(spec);
     if (problem.initial_consequents.size() > 0) {
       out.design.params.initial_consequents = problem.initial_consequents;
@@ -324,7 +348,12 @@ TuningOutcome tune(const TuningProblem& problem) {
 
   TuningOutcome outcome;
   for (const auto& p : problem.parameters) {
-    const double v = tunable_value(problem.spec, p.name);
+    if (is_path_tunable(p.name) && !problem.configured_path_value) {
+      throw std::invalid_argument("tuning.parameters." + p.name +
+                                  ": a path tunable needs the config reader's configured values");
+    }
+    const double v = is_path_tunable(p.name) ? problem.configured_path_value(p.name)
+                                             : tunable_value(problem.spec, p.name);
     if (!(v >= p.lower && v <= p.upper)) {
       throw std::invalid_argument("tuning.parameters." + p.name +
                                   ": the configured starting value lies outside [min, max]");

@@ -1,9 +1,11 @@
 // Autotuning of the seed-000 controller on a simulated scenario.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "afc/design/gp_robust_fnn_design.hpp"
@@ -48,6 +50,13 @@ const std::vector<std::string>& tunable_names();
 /// Throws std::invalid_argument for an unknown name.
 double tunable_value(const design::GpRobustFnnSpec& spec, const std::string& name);
 void set_tunable(design::GpRobustFnnSpec& spec, const std::string& name, double value);
+/// Besides those names, any numeric field of the config's controller section can be tuned by its
+/// path, e.g. "controller.memberships.inputs[0].width" or "controller.lyapunov_q[1][1]": the
+/// config reader rebuilds the spec from the controller section with the candidate's values
+/// written in (TuningProblem::spec_with_paths), so every range check of the config applies.
+bool is_path_tunable(const std::string& name);
+/// Values of path tunables, in parameter order: (path, value).
+using PathValues = std::vector<std::pair<std::string, double>>;
 
 /// A further scenario the candidate is priced on (e.g. a plant with +-20 % masses).
 struct TuningCase {
@@ -84,6 +93,13 @@ struct TuningProblem {
   WarmStart warm_start = WarmStart::kNone;
   /// Non-empty: every candidate's theta(0) (h x (n + 2)) in place of the design's draw.
   Eigen::MatrixXd initial_consequents;
+  /// Path tunables (is_path_tunable): the spec with the fields at these paths set to these values
+  /// and every other field as configured (std::invalid_argument when they give no valid spec: the
+  /// candidate is priced as invalid), and a field's configured value. Set by the config reader;
+  /// needed only when a parameter is named by its path. Path tunables come first: the named ones
+  /// are then set on the spec this returns.
+  std::function<design::GpRobustFnnSpec(const PathValues&)> spec_with_paths;
+  std::function<double(const std::string&)> configured_path_value;
   /// Passed to minimize_bounded as is (budgets, checkpoint, stop flag, progress), except
   /// feasible_below, which tune() sets to divergence_penalty / 2.
   SearchOptions search;
