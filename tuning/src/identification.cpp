@@ -323,7 +323,10 @@ IdentificationResult identify(const Eigen::SparseMatrix<double>& firing,
     const double offset = result.consequents(i, inputs.cols());
     for (std::size_t e = 0; e < rc.samples.size(); ++e) {
       const Eigen::Index k = rc.samples[e];
-      residual(k) += rc.strengths[e] * (inputs.row(k).dot(a) + offset);
+      // Zero-order consequents have no input columns (and `inputs` then has no data: a row
+      // block of it would offset a null pointer).
+      const double affine = inputs.cols() > 0 ? inputs.row(k).dot(a) : 0.0;
+      residual(k) += rc.strengths[e] * (affine + offset);
     }
   }
   result.residual_norm = residual.norm();
