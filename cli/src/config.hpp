@@ -10,6 +10,7 @@
 #include "afc/design/sim/scenario.hpp"
 #include "afc/io/json_field.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
+#include "plant_config.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -30,9 +31,7 @@ TuneConfig load_tune_config(const std::string& path);
 /// The same from the config's text (`path` names it in messages); the fuzz target's entry.
 TuneConfig parse_tune_config(const std::string& text, const std::string& path);
 
-/// Plant and scenario sections, shared by configs and frozen files.
-std::shared_ptr<const design::Plant> read_plant(const io::JsonField& plant);
-nlohmann::json plant_to_json(const io::JsonField& plant);
+/// Plant (plant_config.hpp) and scenario sections, shared by configs and frozen files.
 design::Scenario read_scenario(const io::JsonField& scenario);
 nlohmann::json scenario_to_json(const design::Scenario& scenario);
 tuning::CostWeights read_cost(const io::JsonField& cost);
