@@ -2,11 +2,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "afc/design/examples/parameter_drift.hpp"
+#include "afc/design/plants/coupled_pendulums.hpp"
 #include "afc/design/plants/equation_plant.hpp"
+#include "afc/design/plants/flexible_joint.hpp"
+#include "afc/design/plants/gyroscope.hpp"
 #include "afc/design/plants/inverted_pendulum.hpp"
+#include "afc/design/plants/robots.hpp"
 
 namespace afc::cli {
 
@@ -127,32 +135,334 @@ nlohmann::json equation_plant_to_json(const design::EquationPlant& plant) {
   return j;
 }
 
+// The built-in plant types. Every numeric key defaults to the value of the type's preset (the
+// paper's), so `{type: planar_arm}` is seed 004's arm and `{type: planar_arm, preset: seed001,
+// me: 2.5}` seed 001's with a heavier second link.
+enum class Range { kPositive, kAtLeastZero, kAny };
+
+struct KeyInfo {
+  const char* name;
+  Range range;
+  const char* meaning;
+};
+
+struct Preset {
+  const char* name;
+  std::vector<double> values;  ///< in the order of BuiltinType::keys
+};
+
+struct BuiltinType {
+  const char* name;
+  const char* source;  ///< the paper and equation, for afc list
+  std::vector<KeyInfo> keys;
+  std::vector<Preset> presets;  ///< the first is the default
+  std::function<std::shared_ptr<const design::Plant>(const std::vector<double>&)> build;
+};
+
+template <class Params>
+struct Key {
+  const char* name;
+  double Params::*member;
+  Range range;
+  const char* meaning;
+};
+
+// A type whose keys are members of Params, built by the design library's own constructor
+// Model(Params), so that a config's plant is the C++ plant.
+template <class Model, class Params>
+BuiltinType builtin(const char* name, const char* source, std::vector<Key<Params>> keys,
+                    std::vector<std::pair<const char*, Params>> presets) {
+  BuiltinType type{name, source, {}, {}, {}};
+  for (const Key<Params>& k : keys)
+    type.keys.push_back({k.name, k.range, k.meaning});
+  for (const auto& [preset, params] : presets) {
+    std::vector<double> values;
+    for (const Key<Params>& k : keys)
+      values.push_back(params.*k.member);
+    type.presets.push_back({preset, std::move(values)});
+  }
+  type.build = [keys](const std::vector<double>& values) -> std::shared_ptr<const design::Plant> {
+    Params params;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      params.*keys[i].member = values[i];
+    return std::make_shared<Model>(params);
+  };
+  return type;
+}
+
+const std::vector<BuiltinType>& builtin_types() {
+  using design::FixedSpringPendulumsParams;
+  using design::FlexibleJointParams;
+  using design::GyroscopeParams;
+  using design::InvertedPendulumParams;
+  using design::MovingSpringPendulumsParams;
+  using design::ParameterDriftPlantParams;
+  using design::PlanarArmParams;
+  using design::UniformRodArmParams;
+  constexpr Range kPos = Range::kPositive;
+  const std::vector<Key<FlexibleJointParams>> flexible_joint_keys = {
+      {"link_inertia", &FlexibleJointParams::link_inertia, kPos, "I [kg m^2]"},
+      {"motor_inertia", &FlexibleJointParams::motor_inertia, kPos, "J [kg m^2]"},
+      {"mass", &FlexibleJointParams::mass, kPos, "M [kg]"},
+      {"length", &FlexibleJointParams::length, kPos, "L [m]"},
+      {"stiffness", &FlexibleJointParams::stiffness, kPos, "K [N m/rad]"},
+      {"gravity", &FlexibleJointParams::gravity, kPos, "g [m/s^2]"}};
+  const std::vector<Key<GyroscopeParams>> gyroscope_keys = {
+      {"j", &GyroscopeParams::j, kPos, "J"},
+      {"i", &GyroscopeParams::i, kPos, "I"},
+      {"e1", &GyroscopeParams::e1, kPos, "E1"},
+      {"e2", &GyroscopeParams::e2, kPos, "E2"},
+      {"delay", &GyroscopeParams::delay, kPos, "h [s] of the delayed-state term"}};
+  static const std::vector<BuiltinType> types = {
+      builtin<design::InvertedPendulum, InvertedPendulumParams>(
+          "inverted_pendulum", "seed 000 eq. (51), seed 002 eq. (39): cart-pole, x = [angle, rate]",
+          {{"cart_mass", &InvertedPendulumParams::cart_mass, kPos, "M [kg]"},
+           {"pole_mass", &InvertedPendulumParams::pole_mass, kPos, "m [kg]"},
+           {"half_length", &InvertedPendulumParams::half_length, kPos, "l [m]"},
+           {"gravity", &InvertedPendulumParams::gravity, kPos, "g [m/s^2]"}},
+          {{"seed000", InvertedPendulumParams{}}}),
+      builtin<design::PlanarArm, PlanarArmParams>(
+          "planar_arm",
+          "seed 004 (B.8), seed 001 Ex. 2: two-link arm in a horizontal plane, x = [q1, q1', q2, "
+          "q2'], 2 inputs",
+          {{"m1", &PlanarArmParams::m1, kPos, "link 1 mass [kg]"},
+           {"me", &PlanarArmParams::me, kPos, "link 2 (with end effector) mass [kg]"},
+           {"l1", &PlanarArmParams::l1, kPos, "link 1 length [m]"},
+           {"lc1", &PlanarArmParams::lc1, kPos, "link 1 centre of mass [m]"},
+           {"lce", &PlanarArmParams::lce, kPos, "link 2 centre of mass [m]"},
+           {"i1", &PlanarArmParams::i1, kPos, "link 1 inertia [kg m^2]"},
+           {"ie", &PlanarArmParams::ie, kPos, "link 2 inertia [kg m^2]"},
+           {"delta_e", &PlanarArmParams::delta_e, Range::kAny, "link 2 mass angle [rad]"}},
+          {{"seed004", PlanarArmParams::seed004()}, {"seed001", PlanarArmParams::seed001()}}),
+      builtin<design::UniformRodArm, UniformRodArmParams>(
+          "uniform_rod_arm",
+          "seed 002 Ex. 2: two uniform rods with gravity, x = [th1, th1', th2, th2'], 2 inputs",
+          {{"m1", &UniformRodArmParams::m1, kPos, "rod 1 mass [kg]"},
+           {"m2", &UniformRodArmParams::m2, kPos, "rod 2 mass [kg]"},
+           {"l1", &UniformRodArmParams::l1, kPos, "rod 1 length [m]"},
+           {"l2", &UniformRodArmParams::l2, kPos, "rod 2 length [m]"},
+           {"gravity", &UniformRodArmParams::gravity, kPos, "g [m/s^2]"}},
+          {{"seed002", UniformRodArmParams{}}}),
+      builtin<design::FixedSpringPendulums, FixedSpringPendulumsParams>(
+          "fixed_spring_pendulums",
+          "seed 002 eq. (40): two pendulums on carts, spring at a fixed height, x = [x11, x12, "
+          "x21, x22], 2 inputs",
+          {{"m", &FixedSpringPendulumsParams::m, kPos, "pendulum mass [kg]"},
+           {"cart_mass", &FixedSpringPendulumsParams::cart_mass, kPos, "M [kg]"},
+           {"a", &FixedSpringPendulumsParams::a, kPos, "spring attachment height [m]"},
+           {"l", &FixedSpringPendulumsParams::l, kPos, "pendulum length [m]"},
+           {"k", &FixedSpringPendulumsParams::k, kPos, "spring constant"},
+           {"gravity", &FixedSpringPendulumsParams::gravity, kPos, "g [m/s^2]"}},
+          {{"seed002", FixedSpringPendulumsParams{}}}),
+      builtin<design::MovingSpringPendulums, MovingSpringPendulumsParams>(
+          "moving_spring_pendulums",
+          "seed 001 eqs. (58)-(59): two pendulums, moving spring and carts, x = [x11, x12, x21, "
+          "x22], 2 inputs",
+          {{"m", &MovingSpringPendulumsParams::m, kPos, "pendulum mass [kg]"},
+           {"cart_mass", &MovingSpringPendulumsParams::cart_mass, kPos, "M [kg]"},
+           {"l", &MovingSpringPendulumsParams::l, kPos, "pendulum length [m]"},
+           {"c", &MovingSpringPendulumsParams::c, kPos, "c of the paper"},
+           {"w", &MovingSpringPendulumsParams::w, Range::kAny, "spring a(t) = sin(w t) [rad/s]"},
+           {"w1", &MovingSpringPendulumsParams::w1, Range::kAny, "cart 1 sin(w1 t) [rad/s]"},
+           {"w2", &MovingSpringPendulumsParams::w2, Range::kAny, "cart 2 sin(w2 t) + L [rad/s]"},
+           {"spacing", &MovingSpringPendulumsParams::spacing, Range::kAny, "L [m]"},
+           {"k", &MovingSpringPendulumsParams::k, Range::kAtLeastZero, "spring constant"},
+           {"gravity", &MovingSpringPendulumsParams::gravity, kPos, "g [m/s^2]"}},
+          {{"seed001", MovingSpringPendulumsParams{}}}),
+      builtin<design::FlexibleJointRobot, FlexibleJointParams>(
+          "flexible_joint",
+          "seed 001 Ex. 1 eq. (47): single-link flexible-joint robot, x = [q1, q1', q2, q2']",
+          flexible_joint_keys, {{"seed001", FlexibleJointParams{}}}),
+      builtin<design::FlexibleJointCompanion, FlexibleJointParams>(
+          "flexible_joint_companion",
+          "seed 001 Ex. 1 eq. (48): the same robot in companion coordinates z = [q1, q1', q1'', "
+          "q1''']",
+          flexible_joint_keys, {{"seed001", FlexibleJointParams{}}}),
+      builtin<design::Gyroscope, GyroscopeParams>(
+          "gyroscope",
+          "seed 003 eqs. (35)-(39): gyroscope with a delayed-state term, x = [theta, theta', psi, "
+          "beta]",
+          gyroscope_keys, {{"seed003", GyroscopeParams{}}}),
+      builtin<design::GyroscopeSurrogate, GyroscopeParams>(
+          "gyroscope_surrogate",
+          "seed 003 (specs A2): the tracking surrogate, x = [theta, theta', psi], psi' = theta",
+          gyroscope_keys, {{"seed003", GyroscopeParams{}}}),
+      builtin<design::ParameterDriftPlant, ParameterDriftPlantParams>(
+          "parameter_drift",
+          "seed 000 Ex. 1 eq. (30): x1' = a1 x2 + u1 + d1, x2' = a2 x1 + u2 + d2, 2 inputs",
+          {{"a1", &ParameterDriftPlantParams::a1, Range::kAny, "a_1"},
+           {"a2", &ParameterDriftPlantParams::a2, Range::kAny, "a_2"}},
+          {{"seed000", ParameterDriftPlantParams{}}}),
+  };
+  return types;
+}
+
+const BuiltinType* find_builtin(const std::string& name) {
+  for (const BuiltinType& type : builtin_types()) {
+    if (name == type.name)
+      return &type;
+  }
+  return nullptr;
+}
+
+std::string type_names() {
+  std::string list;
+  for (const BuiltinType& type : builtin_types())
+    list += std::string(list.empty() ? "" : ", ") + type.name;
+  return list + ", equations";
+}
+
+std::string key_names(const BuiltinType& type) {
+  std::string list;
+  for (const KeyInfo& k : type.keys)
+    list += std::string(list.empty() ? "" : ", ") + k.name;
+  return list;
+}
+
+// The built-in type the section names, or nullptr for equations.
+const BuiltinType* read_type(const JsonField& plant) {
+  if (!plant.json().is_object())
+    plant.fail("expected a mapping, got " + std::string(plant.json().type_name()));
+  const std::string name = plant.at("type").string();
+  const BuiltinType* type = find_builtin(name);
+  if (!type && name != "equations")
+    plant.at("type").fail("unknown plant type '" + name + "' (known: " + type_names() + ")");
+  return type;
+}
+
+// The values of a built-in type's keys: the preset's, each key written replacing its value.
+std::vector<double> read_values(const BuiltinType& type, const JsonField& plant) {
+  for (auto it = plant.json().begin(); it != plant.json().end(); ++it) {
+    bool known = it.key() == "type" || it.key() == "preset";
+    for (const KeyInfo& k : type.keys)
+      known = known || it.key() == k.name;
+    if (!known) {
+      JsonField(it.value(), plant.file(), plant.path() + "." + it.key())
+          .fail("unknown key for plant type " + std::string(type.name) +
+                " (expected one of: type, preset, " + key_names(type) + ")");
+    }
+  }
+  const Preset* preset = &type.presets.front();
+  if (auto named = plant.find("preset")) {
+    const std::string wanted = named->string();
+    preset = nullptr;
+    std::string list;
+    for (const Preset& p : type.presets) {
+      list += std::string(list.empty() ? "" : ", ") + p.name;
+      if (wanted == p.name)
+        preset = &p;
+    }
+    if (!preset) {
+      named->fail("unknown preset '" + wanted + "' of plant type " + type.name +
+                  " (known: " + list + ")");
+    }
+  }
+  std::vector<double> values = preset->values;
+  for (std::size_t i = 0; i < type.keys.size(); ++i) {
+    const KeyInfo& key = type.keys[i];
+    if (auto v = plant.find(key.name)) {
+      values[i] = key.range == Range::kPositive      ? v->positive()
+                  : key.range == Range::kAtLeastZero ? v->number_at_least(0.0)
+                                                     : v->number();
+    }
+  }
+  return values;
+}
+
+std::shared_ptr<const design::Plant> build(const BuiltinType& type,
+                                           const std::vector<double>& values,
+                                           const JsonField& plant) {
+  try {
+    return type.build(values);
+  } catch (const std::invalid_argument& e) {
+    plant.fail(e.what());
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const design::Plant> read_plant(const JsonField& plant) {
-  if (plant.at("type").choice({"inverted_pendulum", "equations"}) == 1)
+  const BuiltinType* type = read_type(plant);
+  if (!type)
     return read_equation_plant(plant);
-  plant.require_only({"type", "cart_mass", "pole_mass", "half_length", "gravity"});
-  design::InvertedPendulumParams p;
-  p.cart_mass = plant.at("cart_mass").positive();
-  p.pole_mass = plant.at("pole_mass").positive();
-  p.half_length = plant.at("half_length").positive();
-  if (auto g = plant.find("gravity"))
-    p.gravity = g->positive();
-  return std::make_shared<design::InvertedPendulum>(p);
+  return build(*type, read_values(*type, plant), plant);
 }
 
 nlohmann::json plant_to_json(const JsonField& plant) {
-  const auto read = read_plant(plant);
-  if (const auto* equations = dynamic_cast<const design::EquationPlant*>(read.get()))
-    return equation_plant_to_json(*equations);
-  const auto model = std::static_pointer_cast<const design::InvertedPendulum>(read);
-  const auto& p = model->params();
-  return {{"type", "inverted_pendulum"},
-          {"cart_mass", p.cart_mass},
-          {"pole_mass", p.pole_mass},
-          {"half_length", p.half_length},
-          {"gravity", p.gravity}};
+  const BuiltinType* type = read_type(plant);
+  if (!type) {
+    const auto read = read_equation_plant(plant);
+    return equation_plant_to_json(static_cast<const design::EquationPlant&>(*read));
+  }
+  const std::vector<double> values = read_values(*type, plant);
+  build(*type, values, plant);  // the checks of read_plant
+  nlohmann::json j = {{"type", type->name}};
+  for (std::size_t i = 0; i < type->keys.size(); ++i)
+    j[type->keys[i].name] = values[i];
+  return j;
+}
+
+nlohmann::json plant_with_overrides(const JsonField& base, const JsonField& overrides) {
+  if (!overrides.json().is_object())
+    overrides.fail("expected a mapping of the base plant's keys to new values");
+  nlohmann::json merged = base.json();
+  const BuiltinType* type = read_type(base);
+  for (auto it = overrides.json().begin(); it != overrides.json().end(); ++it) {
+    const JsonField key(it.value(), overrides.file(), overrides.path() + "." + it.key());
+    if (it.key() == "type")
+      key.fail("a case keeps the base plant's type (" + base.at("type").string() + ")");
+    if (type) {
+      bool known = it.key() == "preset";
+      for (const KeyInfo& k : type->keys)
+        known = known || it.key() == k.name;
+      if (!known) {
+        key.fail("plant type " + std::string(type->name) + " has no key '" + it.key() +
+                 "' (its keys: preset, " + key_names(*type) + ")");
+      }
+      merged[it.key()] = it.value();
+      continue;
+    }
+    // An equations plant: a case gives new values to constants the base plant defines.
+    if (it.key() != "constants")
+      key.fail("a case of an equations plant overrides constants only");
+    if (!it.value().is_object())
+      key.fail("expected a mapping of the base plant's constants to new values");
+    const nlohmann::json& base_json = base.json();
+    const bool has_constants =
+        base_json.contains("constants") && base_json["constants"].is_object();
+    for (auto c = it.value().begin(); c != it.value().end(); ++c) {
+      if (!has_constants || !base_json["constants"].contains(c.key())) {
+        JsonField(c.value(), overrides.file(), key.path() + "." + c.key())
+            .fail("the base plant has no constant '" + c.key() + "'");
+      }
+      merged["constants"][c.key()] = c.value();
+    }
+  }
+  return merged;
+}
+
+std::string plant_types_text() {
+  std::string out;
+  for (const BuiltinType& type : builtin_types()) {
+    out += std::string("  ") + type.name + ": " + type.source + "\n    presets:";
+    for (const Preset& p : type.presets)
+      out += std::string(" ") + p.name;
+    out += std::string(" (keys default to ") + type.presets.front().name + "'s values)\n";
+    for (std::size_t i = 0; i < type.keys.size(); ++i) {
+      const KeyInfo& key = type.keys[i];
+      char line[160];
+      std::snprintf(line, sizeof line, "      %-14s %-12.10g %s%s\n", key.name,
+                    type.presets.front().values[i], key.meaning,
+                    key.range == Range::kPositive      ? ", > 0"
+                    : key.range == Range::kAtLeastZero ? ", >= 0"
+                                                       : "");
+      out += line;
+    }
+  }
+  out +=
+      "  equations: y^(n) = f(t, x) + g(t, x) u + d written as muparser expressions\n"
+      "      keys: order (or relative_degrees and inputs), states, constants, f, g\n";
+  return out;
 }
 
 void check_plant_at_start(const design::Plant& model, const design::Scenario& scenario,

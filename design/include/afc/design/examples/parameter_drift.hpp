@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "afc/design/plants/plant.hpp"
 #include "afc/runtime/adaptation/generalized_projection.hpp"
 
 namespace afc::design {
@@ -39,6 +40,30 @@ struct ParameterDriftLoop {
     ds[2] = rate[0];
     ds[3] = rate[1];
   }
+};
+
+struct ParameterDriftPlantParams {
+  double a1 = 1.0, a2 = 1.0;
+};
+
+/// The plant of the loop above without its adaptive law, for controllers of one's own: two
+/// outputs of relative degree 1, x_1' = a_1 x_2 + u_1 + d_1, x_2' = a_2 x_1 + u_2 + d_2 (the paper
+/// drives both with the same d(t), ParameterDriftLoop::disturbance).
+class ParameterDriftPlant final : public CompanionPlant {
+ public:
+  explicit ParameterDriftPlant(const ParameterDriftPlantParams& p)
+      : CompanionPlant({1, 1}, 2), p_(p) {}
+  const ParameterDriftPlantParams& params() const { return p_; }
+  void drift(double, const double* x, double* f) const override {
+    f[0] = p_.a1 * x[1];
+    f[1] = p_.a2 * x[0];
+  }
+  void input_gain(double, const double*, double* g) const override {
+    g[0] = 1.0, g[1] = 0.0, g[2] = 0.0, g[3] = 1.0;
+  }
+
+ private:
+  ParameterDriftPlantParams p_;
 };
 
 }  // namespace afc::design
