@@ -89,6 +89,10 @@ std::string summary_text(const TuneConfig& config, const tuning::TuningOutcome& 
   }
   if (!config.problem.variations.empty()) {
     out << "\ncost over " << o.best.case_costs.size() << " cases (nominal first):\n";
+    out << "  cases: nominal";
+    for (const tuning::TuningCase& c : config.problem.variations)
+      out << " " << c.name;
+    out << "\n";
     out << "  start: " << exact(o.initial.cost) << " from";
     for (double c : o.initial.case_costs)
       out << " " << exact(c);
@@ -133,13 +137,34 @@ ReportTable tune_table(const TuneConfig& config, const tuning::TuningOutcome& o)
     table.rows.push_back({"parameter " + config.problem.parameters[i].name,
                           exact(o.initial_values[i]), exact(o.best_values[i])});
   }
-  if (!config.problem.variations.empty())
+  if (!config.problem.variations.empty()) {
     table.rows.push_back(
         {"aggregate cost over the cases", exact(o.initial.cost), exact(o.best.cost)});
+    for (std::size_t k = 0; k < o.best.case_costs.size(); ++k) {
+      const std::string name = k == 0 ? "nominal" : config.problem.variations[k - 1].name;
+      const std::string start =
+          k < o.initial.case_costs.size() ? exact(o.initial.case_costs[k]) : std::string();
+      table.rows.push_back({"cost, case " + name, start, exact(o.best.case_costs[k])});
+    }
+  }
   add_metric_rows(table, {&o.initial.metrics, &o.best.metrics},
                   {o.initial.nominal_cost, o.best.nominal_cost});
   table.rows.push_back({"evaluations", "", std::to_string(o.search.evaluations)});
   return table;
+}
+
+// The cases a run was priced on, for the frozen file: names and costs, and each variation's
+// normalised plant and scenario (the nominal one is the file's scenario block).
+nlohmann::json recorded_cases(const TuneConfig& config, const tuning::TuningOutcome& o) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (std::size_t k = 0; k < o.best.case_costs.size(); ++k) {
+    nlohmann::json c = k == 0 ? nlohmann::json{{"name", "nominal"}} : config.cases_json.at(k - 1);
+    if (k < o.initial.case_costs.size())  // empty when the start could not be priced
+      c["starting_cost"] = o.initial.case_costs[k];
+    c["cost"] = o.best.case_costs[k];
+    cases.push_back(std::move(c));
+  }
+  return cases;
 }
 
 }  // namespace
@@ -232,6 +257,7 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
                   {"tuned_values", tuned},
                   {"nominal_metrics", metrics_to_json(o.best.metrics, o.best.nominal_cost)},
                   {"scenario_costs", o.best.case_costs},
+                  {"scenario_cases", recorded_cases(config, o)},
                   {"aggregate_cost", o.best.cost},
                   {"starting_cost", o.initial.cost}};
   f.scenario = {{"plant", config.plant_json},

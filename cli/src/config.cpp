@@ -8,6 +8,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/sha256.hpp"
+#include "scenario_cases.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -438,8 +439,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   problem.plant = read_plant(root.at("plant"));
   config.plant_json = plant_to_json(root.at("plant"));
   if (const auto* c = dynamic_cast<const design::CompanionPlant*>(problem.plant.get());
-      c && (c->output_count() != 1 || c->input_dimension() != 1)) {
-    root.at("plant").fail("gp_robust_fnn controls a plant with one input and one output");
+      !c || c->output_count() != 1 || c->input_dimension() != 1) {
+    root.at("plant").fail(
+        "gp_robust_fnn controls a companion-form plant with one input and one output "
+        "(inverted_pendulum, flexible_joint_companion, equations with one output)");
   }
   const int order = problem.plant->state_dimension();
   problem.scenario = read_scenario(root.at("scenario"));
@@ -464,25 +467,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
     problem.warm_start = kWarmStarts[warm->choice({"none", "identification"})];
   }
   if (auto sc = t.find("scenarios")) {
-    sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
-    const auto nominal = std::dynamic_pointer_cast<const design::InvertedPendulum>(problem.plant);
-    if (auto scales = sc->find("mass_scales")) {
-      if (!nominal)
-        scales->fail("only for plant type inverted_pendulum (it scales the cart and pole masses)");
-      for (std::size_t i = 0; i < scales->size(); ++i) {
-        const double scale = scales->element(i).positive();
-        design::InvertedPendulumParams p = nominal->params();
-        p.cart_mass *= scale;
-        p.pole_mass *= scale;
-        tuning::TuningCase c;
-        char name[32];
-        std::snprintf(name, sizeof name, "masses_x%g", scale);
-        c.name = name;
-        c.plant = std::make_shared<design::InvertedPendulum>(p);
-        c.scenario = problem.scenario;
-        problem.variations.push_back(std::move(c));
-      }
-    }
+    sc->require_only({"mass_scales", "cases", "aggregate", "cvar_alpha", "threads"});
+    problem.variations =
+        read_variations(*sc, root.at("plant"), root.at("scenario"),
+                        {"nominal", problem.plant, problem.scenario}, config.cases_json);
     if (auto agg = sc->find("aggregate")) {
       static const tuning::Aggregation kKinds[] = {
           tuning::Aggregation::kMean, tuning::Aggregation::kWorst, tuning::Aggregation::kCvar};

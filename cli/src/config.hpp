@@ -22,7 +22,9 @@ struct TuneConfig {
   tuning::TuningProblem problem;
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
-  YamlLocations locations;       ///< where each field is written (for later errors about it)
+  /// problem.variations as [{name, plant, simulation}], normalised (for the frozen file)
+  nlohmann::json cases_json = nlohmann::json::array();
+  YamlLocations locations;  ///< where each field is written (for later errors about it)
 };
 
 /// Reads and validates the whole config; every error is io::InputError(path, field, reason) with
