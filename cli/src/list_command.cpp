@@ -7,6 +7,7 @@
 #include "afc/examples/tuning_targets.hpp"
 #include "afc/tuning/algorithms.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
+#include "plant_config.hpp"
 #include "reproduce_command.hpp"
 
 namespace afc::cli {
@@ -31,9 +32,9 @@ std::string list_everything() {
   for (const std::string& name : tuning::tunable_names())
     s << " " << name;
   s << "\n  the seed examples' parameters are listed with each example below\n\n"
-    << "plants:\n"
-    << "  in afc tune configs: inverted_pendulum (cart_mass, pole_mass, half_length, gravity),\n"
-    << "    equations (order, states, constants, f, g; docs/config.md)\n"
+    << "plants (plant.type of afc-tune configs, with their keys, defaults and presets; "
+       "docs/config.md):\n"
+    << plant_types_text()
     << "  in the design library and the reproductions: InvertedPendulum, PlanarArm (seeds 001, "
        "004), UniformRodArm (002),\n"
     << "    FixedSpringPendulums (002), MovingSpringPendulums (001), FlexibleJointRobot / "

@@ -60,6 +60,7 @@ TEST(DesignDefaults, EveryFieldHasACommentLine) {
                           "min_lmi_decay_rate:",
                           "parameters:",
                           "mass_scales:",
+                          "cases:",
                           "aggregate:",
                           "cvar_alpha:",
                           "threads:"}) {
