@@ -289,6 +289,37 @@ tune("tune_wrong_size_initial_state", "wrong dimensions",
      "scenario.initial_state: expected 2 values",
      "three initial states for a two-state plant",
      where="initial_state:")
+# The plant section and tuning.scenarios.cases (cli/src/plant_config.cpp, scenario_cases.cpp).
+CASES_LAST = "    - {name: learning_rate, min: 1.0, max: 200.0, scale: log}\n"
+tune("tune_unknown_plant_type", "unknown scheme", "type: inverted_pendulum",
+     "type: inverted_pendulm",
+     "plant.type: unknown plant type 'inverted_pendulm' (known: inverted_pendulum, planar_arm, "
+     "uniform_rod_arm, fixed_spring_pendulums, moving_spring_pendulums, flexible_joint, "
+     "flexible_joint_companion, gyroscope, gyroscope_surrogate, parameter_drift, equations)",
+     "a misspelt plant type",
+     where="type: inverted_pendulm")
+tune("tune_negative_mass", "range", "pole_mass: 0.1", "pole_mass: -0.1",
+     "plant.pole_mass: must be > 0",
+     "a negative pole mass",
+     where="pole_mass: -0.1")
+tune("tune_case_unknown_key", "unknown or missing key", CASES_LAST,
+     CASES_LAST + "  scenarios:\n    cases:\n      - {name: a, durration: 1.0}\n",
+     "tuning.scenarios.cases[0].durration: unknown key (expected one of: name, plant, "
+     "initial_state, reference, references, disturbance, disturbances, measurement_noise)",
+     "a scenario case replacing a key cases do not replace (misspelt)",
+     where="durration: 1.0")
+tune("tune_case_key_the_plant_lacks", "unknown or missing key", CASES_LAST,
+     CASES_LAST + "  scenarios:\n    cases:\n      - {name: heavy, plant: {m1: 2.0}}\n",
+     "tuning.scenarios.cases[0].plant.m1: plant type inverted_pendulum has no key 'm1' (its keys: "
+     "preset, cart_mass, pole_mass, half_length, gravity)",
+     "a scenario case overriding a key of another plant type (the planar arm's m1)",
+     where="m1: 2.0")
+tune("tune_case_wrong_size_initial_state", "wrong dimensions", CASES_LAST,
+     CASES_LAST + "  scenarios:\n    cases:\n"
+     "      - {name: far, initial_state: [0.3, 0.0, 0.0]}\n",
+     "tuning.scenarios.cases[0].initial_state: expected 2 values",
+     "a scenario case with three initial states for the two-state pendulum",
+     where="initial_state: [0.3, 0.0, 0.0]")
 tune("tune_nan", "NaN/Inf", "learning_rate: 10.0", "learning_rate: .nan",
      "controller.adaptation.learning_rate: must be finite",
      "a YAML NaN",
