@@ -444,14 +444,28 @@ nlohmann::json plant_with_overrides(const JsonField& base, const JsonField& over
 std::string plant_types_text() {
   std::string out;
   for (const BuiltinType& type : builtin_types()) {
-    out += std::string("  ") + type.name + ": " + type.source + "\n    presets:";
-    for (const Preset& p : type.presets)
-      out += std::string(" ") + p.name;
-    out += std::string(" (keys default to ") + type.presets.front().name + "'s values)\n";
+    out += std::string("  ") + type.name + ": " + type.source +
+           "\n    presets: " + type.presets.front().name + " (the default, values below)";
+    for (std::size_t k = 1; k < type.presets.size(); ++k) {
+      const Preset& other = type.presets[k];
+      out += std::string(", ") + other.name + " (";
+      const char* separator = "";
+      for (std::size_t i = 0; i < type.keys.size(); ++i) {
+        if (other.values[i] == type.presets.front().values[i])
+          continue;
+        char item[64];
+        std::snprintf(item, sizeof item, "%s%s %.10g", separator, type.keys[i].name,
+                      other.values[i]);
+        out += item;
+        separator = ", ";
+      }
+      out += ")";
+    }
+    out += "\n";
     for (std::size_t i = 0; i < type.keys.size(); ++i) {
       const KeyInfo& key = type.keys[i];
       char line[160];
-      std::snprintf(line, sizeof line, "      %-14s %-12.10g %s%s\n", key.name,
+      std::snprintf(line, sizeof line, "      %-14s %-13.10g %s%s\n", key.name,
                     type.presets.front().values[i], key.meaning,
                     key.range == Range::kPositive      ? ", > 0"
                     : key.range == Range::kAtLeastZero ? ", >= 0"

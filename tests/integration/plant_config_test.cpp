@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -207,8 +208,8 @@ TEST(PlantConfig, EveryKeyReachesItsParameter) {
 }
 
 // The plant of seed 000 Example 1 is the loop's plant: with u = -a_hat x (eq. (27)) and the
-// paper's d on both channels its x' is the loop's. Dyadic values keep every operation exact, so
-// the two orders of summation agree to the bit.
+// paper's d on both channels its x' is the loop's. The loop sums (a x_2 - a_hat x_2) + d, the
+// plant (a x_2 + d) + u, so they agree to rounding (a few ulps), not to the bit.
 TEST(PlantConfig, ParameterDriftPlantIsTheLoopsPlant) {
   design::ParameterDriftLoop loop;
   Eigen::VectorXd s(4), ds(4);
@@ -222,8 +223,10 @@ TEST(PlantConfig, ParameterDriftPlantIsTheLoopsPlant) {
   in.d = d;
   double dx[2];
   plant->derivative(s.data(), in, dx);
-  EXPECT_EQ(dx[0], ds[0]);
-  EXPECT_EQ(dx[1], ds[1]);
+  const double ulps = 4.0 * std::numeric_limits<double>::epsilon();
+  EXPECT_NEAR(dx[0], ds[0], ulps * 2.0);
+  EXPECT_NEAR(dx[1], ds[1], ulps * 2.0);
+  EXPECT_NE(dx[0], dx[1]);  // a_hat differs per channel: the two inputs are not mixed up
 }
 
 // A frozen file's plant block (the normalised form of the two original types) still reads, and
@@ -407,7 +410,7 @@ TEST(ScenarioCases, BadPlantsAndCasesAreRefusedWithTheirPlace) {
                "t.yaml:11:3: plant.pole_mas: unknown key for plant type inverted_pendulum "
                "(expected one of: type, preset, cart_mass, pole_mass, half_length, gravity)");
   expect_error(replaced(base, "  gravity: 9.8\n", "  gravity: 9.8\n  preset: seed001\n"),
-               "t.yaml:13:3: plant.preset: unknown preset 'seed001' of plant type "
+               "t.yaml:14:3: plant.preset: unknown preset 'seed001' of plant type "
                "inverted_pendulum (known: seed000)");
   const std::string cases = base + "  scenarios:\n    cases:\n";  // the cases start on line 56
   expect_error(cases + "      - {name: a, plant: {pole_mass: -0.2}}\n",
@@ -429,8 +432,10 @@ TEST(ScenarioCases, BadPlantsAndCasesAreRefusedWithTheirPlace) {
   expect_error(cases + "      - {name: nominal}\n",
                "tuning.scenarios.cases[0].name: 'nominal' names the base plant and scenario");
   // A plant gp_robust_fnn cannot control.
-  expect_error(replaced(base, "type: inverted_pendulum", "type: planar_arm\n  m1: 1.0\n"),
-               "t.yaml:10:3: plant.cart_mass: unknown key for plant type planar_arm");
+  expect_error(
+      replaced(base, "type: inverted_pendulum", "type: planar_arm\n  m1: 1.0"),
+      "t.yaml:11:3: plant.cart_mass: unknown key for plant type planar_arm (expected one of: type, "
+      "preset, m1, me, l1, lc1, lce, i1, ie, delta_e)");
   const std::string pendulum =
       "  type: inverted_pendulum\n  cart_mass: 1.0\n  pole_mass: 0.1\n  half_length: 0.5\n  "
       "gravity: 9.8\n";
