@@ -391,6 +391,37 @@ TEST(ScenarioCases, TheFrozenFileAndSummaryNameTheCases) {
   EXPECT_NE(summary.find("cases: nominal heavy"), std::string::npos) << summary;
 }
 
+// A paper plant other than the pendulum through afc tune and afc simulate: seed 001's flexible
+// joint in companion coordinates (order 4) tunes with gp_robust_fnn, and the frozen file's
+// normalised plant block replays the tuned run.
+TEST(PlantConfig, FlexibleJointCompanionTunesAndReplays) {
+  std::string text = base_config();
+  const std::string pendulum =
+      "  type: inverted_pendulum\n  cart_mass: 1.0\n  pole_mass: 0.1\n  half_length: 0.5\n  "
+      "gravity: 9.8\n";
+  text = replaced(text, pendulum, "  type: flexible_joint_companion\n  stiffness: 1.5\n");
+  text = replaced(text, "initial_state: [0.10471975511965977, 0.0]",
+                  "initial_state: [0.1, 0.0, 0.0, 0.0]");
+  text = replaced(text, "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]",
+                  "lyapunov_q: [[10, 0, 0, 0], [0, 10, 0, 0], [0, 0, 10, 0], [0, 0, 0, 10]]");
+  text = replaced(text, "      - {min: -50.0, max: 50.0, sets: 2}\n",
+                  "      - {min: -1.0, max: 1.0, sets: 2}\n      - {min: -1.0, max: 1.0, sets: 2}\n"
+                  "      - {min: -50.0, max: 50.0, sets: 2}\n");
+  text = replaced(text, "radii: [30.0, 30.0, 30.0, 15.0]", "radii: [30, 30, 30, 30, 30, 15]");
+  test::ScratchDir dir("flexible-joint");
+  const std::string path = (dir.path() / "tune.yaml").string();
+  test::write_text(path, text);
+  std::ostringstream log;
+  const TuneRun run = tune_to_directory(path, (dir.path() / "out").string(), log, false);
+  const json& plant = run.frozen.scenario.at("plant");
+  EXPECT_EQ(plant.at("type"), "flexible_joint_companion");
+  EXPECT_EQ(plant.at("stiffness").get<double>(), 1.5);
+  EXPECT_EQ(plant.at("motor_inertia").get<double>(), design::FlexibleJointParams{}.motor_inertia);
+  const Replay replay = replay_frozen_file(run.params_path, false);
+  EXPECT_EQ(replay.cost, run.outcome.best.nominal_cost);
+  EXPECT_FALSE(replay.result.metrics.diverged);
+}
+
 // Refused inputs name the field and where it is written (line:column of t.yaml).
 TEST(ScenarioCases, BadPlantsAndCasesAreRefusedWithTheirPlace) {
   const std::string base = base_config();
