@@ -13,20 +13,22 @@ namespace {
 using io::JsonField;
 
 // The scenario section with a case's keys written over it; a case's reference (or references)
-// replaces both forms of the base's, and likewise for disturbances.
+// replaces both forms of the base's, and likewise for disturbances. A key given as ~ (null)
+// removes the base's: `disturbance: ~` is the case without the disturbance.
 nlohmann::json scenario_with_overrides(const JsonField& base, const JsonField& item) {
   nlohmann::json merged = base.json();
+  const nlohmann::json& given = item.json();
   for (const char* pair : {"reference", "disturbance"}) {
     const std::string single = pair, list = single + "s";
-    if (item.has(single) || item.has(list)) {
+    if (given.contains(single) || given.contains(list)) {
       merged.erase(single);
       merged.erase(list);
     }
   }
   for (const char* key : {"initial_state", "reference", "references", "disturbance", "disturbances",
                           "measurement_noise"}) {
-    if (item.json().contains(key))
-      merged[key] = item.json().at(key);
+    if (given.contains(key))
+      merged[key] = given.at(key);
   }
   return merged;
 }

@@ -313,6 +313,16 @@ TEST(ScenarioCases, ACaseIsTheBaseWithItsKeysReplaced) {
             tuning::evaluate(parse(base_config()).problem, kStart).nominal_cost);
   EXPECT_NE(cases.case_costs[1], cases.case_costs[0]);  // the cases do differ from the nominal
 
+  // `disturbance: ~` removes the base's disturbance: the base without its disturbance line.
+  const TuneConfig calm =
+      parse(base_config() + "  scenarios:\n    cases:\n      - {name: calm, disturbance: ~}\n");
+  const TuneConfig undisturbed = parse(
+      replaced(base_config(),
+               "  disturbance: {shape: sine, amplitude: 0.3, angular_frequency: 10.0}\n", ""));
+  ASSERT_TRUE(calm.problem.variations.at(0).scenario.disturbances.empty());
+  EXPECT_EQ(tuning::evaluate(calm.problem, kStart).case_costs.at(1),
+            tuning::evaluate(undisturbed.problem, kStart).nominal_cost);
+
   // The recorded cases are the normalised sections of the equivalent bases.
   ASSERT_EQ(config.cases_json.size(), 2u);
   EXPECT_EQ(config.cases_json[0].at("plant"), heavy.plant_json);
