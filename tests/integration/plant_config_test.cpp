@@ -21,6 +21,7 @@
 #include "afc/io/frozen_file.hpp"
 #include "commands.hpp"
 #include "config.hpp"
+#include "scenario_cases.hpp"
 #include "test_support.hpp"
 
 namespace afc::cli {
@@ -430,6 +431,39 @@ TEST(PlantConfig, FlexibleJointCompanionTunesAndReplays) {
   const Replay replay = replay_frozen_file(run.params_path, false);
   EXPECT_EQ(replay.cost, run.outcome.best.nominal_cost);
   EXPECT_FALSE(replay.result.metrics.diverged);
+}
+
+// The variations reader is the schemes' too: for seed 003's delayed plant a case changes the
+// delay, and a delay shorter than the plant step is refused under the case's path.
+TEST(ScenarioCases, DelayedPlantCasesKeepTheDelayCheck) {
+  const json plant = {{"type", "gyroscope_surrogate"}};
+  const json scenario = {
+      {"duration", 0.1},
+      {"plant_step", 1e-3},
+      {"initial_state", {0.1, 0.0, 0.0}},
+      {"reference", {{"shape", "sine"}, {"amplitude", 0.1}, {"angular_frequency", 1.0}}}};
+  const io::JsonField plant_field(plant, "t.json", "plant"),
+      scenario_field(scenario, "t.json", "scenario");
+  tuning::TuningCase nominal{"nominal", read_plant(plant_field), read_scenario(scenario_field)};
+  nominal.scenario.sample_time = 1e-3;
+  const json late = {{"cases", {{{"name", "late"}, {"plant", {{"delay", 0.05}}}}}}};
+  json recorded;
+  const std::vector<tuning::TuningCase> cases =
+      read_variations(io::JsonField(late, "t.json", "tuning.scenarios"), plant_field,
+                      scenario_field, nominal, recorded);
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].plant->delays(), std::vector<double>{0.05});
+  EXPECT_EQ(recorded[0].at("plant").at("delay").get<double>(), 0.05);
+  expect_same_dynamics(*cases[0].plant, design::GyroscopeSurrogate({1.0, 2.0, 1.0, 1.0, 0.05}));
+  const json short_delay = {{"cases", {{{"name", "quick"}, {"plant", {{"delay", 5e-4}}}}}}};
+  try {
+    read_variations(io::JsonField(short_delay, "t.json", "tuning.scenarios"), plant_field,
+                    scenario_field, nominal, recorded);
+    ADD_FAILURE() << "a delay below the plant step was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.field(), "tuning.scenarios.cases[0].plant_step");
+    EXPECT_EQ(e.reason(), "must not exceed the plant's smallest delay");
+  }
 }
 
 // Refused inputs name the field and where it is written (line:column of t.yaml).
