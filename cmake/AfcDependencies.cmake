@@ -15,9 +15,9 @@ target_link_libraries(CSDP::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
 # runtime/io: the frozen parameter file.
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # design: muparser compiles the equations of user-defined plants (plant type "equations") to
-# bytecode. Linked by its full path (MUPARSER_LINK_LIBRARIES) so that the installed afc::design
-# needs no imported target recreated.
-pkg_check_modules(MUPARSER REQUIRED muparser)
+# bytecode. Linked as the imported target PkgConfig::MUPARSER, which afcConfig.cmake recreates
+# on the consumer's machine (no path of this machine is exported).
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # tuning: derivative-free and global optimisers. Pin the C++ build (with StoGO/AGS).
 find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 # tuning: Ipopt (interior point, exact or finite-difference gradients). pkg-config only; kept out

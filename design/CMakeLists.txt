@@ -21,6 +21,5 @@ add_library(afc_design STATIC
 add_library(afc::design ALIAS afc_design)
 target_include_directories(afc_design PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(afc_design PUBLIC afc_runtime afc_runtime_io afc_lmi PRIVATE LAPACK::LAPACK)
-target_include_directories(afc_design SYSTEM PRIVATE ${MUPARSER_INCLUDE_DIRS})
-target_link_libraries(afc_design PRIVATE ${MUPARSER_LINK_LIBRARIES})
+target_link_libraries(afc_design PRIVATE PkgConfig::MUPARSER)
 afc_set_warnings(afc_design)

@@ -15,6 +15,7 @@
 #include "afc/io/json_field.hpp"
 #include "afc/tuning/progress_line.hpp"
 #include "config.hpp"
+#include "number_text.hpp"
 #include "plots.hpp"
 #include "report_figures.hpp"
 
@@ -25,11 +26,7 @@
 namespace afc::cli {
 namespace {
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+using number_text::exact;
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);

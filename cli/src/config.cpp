@@ -9,6 +9,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/sha256.hpp"
+#include "afc/tuning/algorithms.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -647,10 +648,7 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   }
   problem.search.algorithm = t.at("algorithm").string();
   if (!tuning::is_tuning_algorithm(problem.search.algorithm)) {
-    t.at("algorithm")
-        .fail("'" + problem.search.algorithm +
-              "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
-              "GN_CRS2_LM), ipopt, ipopt_fd or ceres_lm");
+    t.at("algorithm").fail(tuning::unknown_algorithm_reason(problem.search.algorithm, false));
   }
   if (problem.search.algorithm == "ipopt" &&
       !dynamic_cast<const design::InvertedPendulum*>(problem.plant.get())) {

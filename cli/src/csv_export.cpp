@@ -7,15 +7,12 @@
 #include <sstream>
 
 #include "afc/io/atomic_file.hpp"
+#include "number_text.hpp"
 
 namespace afc::cli {
 namespace {
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+using number_text::exact;
 
 // RFC 4180 quoting, needed only for text that holds a comma, a quote or a line break.
 std::string csv_field(const std::string& text) {

@@ -16,6 +16,7 @@
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
 #include "config.hpp"
 #include "example_tune_command.hpp"
+#include "number_text.hpp"
 
 #ifndef AFC_VERSION
 #define AFC_VERSION "unknown"
@@ -24,16 +25,7 @@
 namespace afc::cli {
 namespace {
 
-// The shortest of %.15g, %.16g, %.17g that reads back as `v` (0.1, not 0.10000000000000001).
-std::string exact(double v) {
-  char buffer[32];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-    if (std::strtod(buffer, nullptr) == v)
-      break;
-  }
-  return buffer;
-}
+using number_text::shortest_exact;
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -47,7 +39,7 @@ std::string utc_now() {
 std::string vector_text(const Eigen::VectorXd& v) {
   std::string out = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i)
-    out += (i ? ", " : "") + exact(v[i]);
+    out += (i ? ", " : "") + shortest_exact(v[i]);
   return out + "]";
 }
 
@@ -64,9 +56,10 @@ std::string poles_text(const Eigen::VectorXd& kappa) {
   std::string out;
   for (Eigen::Index i = 0; i < poles.size(); ++i) {
     out += i ? ", " : "";
-    out += exact(poles[i].real());
+    out += shortest_exact(poles[i].real());
     if (poles[i].imag() != 0.0)
-      out += (poles[i].imag() > 0 ? " + " : " - ") + exact(std::abs(poles[i].imag())) + "i";
+      out +=
+          (poles[i].imag() > 0 ? " + " : " - ") + shortest_exact(std::abs(poles[i].imag())) + "i";
   }
   return out;
 }
@@ -77,17 +70,17 @@ std::string gp_robust_fnn_summary(const TuneConfig& config, const design::GpRobu
   std::ostringstream s;
   s << "afc design: " << config.name << " (" << config.path << ")\n"
     << "scheme gp_robust_fnn, order " << c.order << ", " << c.partitions.size() << " inputs, "
-    << c.rule_count() << " rules, sample time " << exact(c.sample_time) << " s\n"
+    << c.rule_count() << " rules, sample time " << shortest_exact(c.sample_time) << " s\n"
     << "gains kappa (companion last row -kappa): " << vector_text(c.kappa) << "\n"
     << "poles of Lambda: " << poles_text(c.kappa) << "\n"
     << "Q:\n"
     << matrix_text(c.lyapunov_q, "  ") << "P (Lambda^T P + P Lambda + Q = 0):\n"
-    << matrix_text(c.lyapunov_p, "  ") << "lambda_min(P): " << exact(k.p_min_eigenvalue)
-    << "\nlambda_min(Q): " << exact(k.q_min_eigenvalue)
-    << "\nspectral abscissa of Lambda: " << exact(k.lambda_max_real_part)
+    << matrix_text(c.lyapunov_p, "  ") << "lambda_min(P): " << shortest_exact(k.p_min_eigenvalue)
+    << "\nlambda_min(Q): " << shortest_exact(k.q_min_eigenvalue)
+    << "\nspectral abscissa of Lambda: " << shortest_exact(k.lambda_max_real_part)
     << "\nrelative residual ||Lambda^T P + P Lambda + Q||_F / (2 ||Lambda||_F ||P||_F + "
        "||Q||_F): "
-    << exact(k.relative_residual) << "\n";
+    << shortest_exact(k.relative_residual) << "\n";
   return s.str();
 }
 
@@ -102,7 +95,7 @@ std::string example_summary(const ExampleTuneConfig& config, const examples::Tun
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     char row[160];
     std::snprintf(row, sizeof row, "  %-25s %s\n", parameters[i].name.c_str(),
-                  exact(values[i]).c_str());
+                  shortest_exact(values[i]).c_str());
     s << row;
   }
   s << "certificate (checked again when the file is loaded):\n";
@@ -177,7 +170,7 @@ std::string default_tune_config() {
   const tuning::TuningProblem problem;
   const tuning::SearchOptions& search = problem.search;
   const tuning::CostWeights cost;
-  const auto x = [](double v) { return exact(v); };
+  const auto x = [](double v) { return shortest_exact(v); };
   const auto yes_no = [](bool b) { return std::string(b ? "true" : "false"); };
   std::ostringstream y;
   y << "# afc-tune config with every field (afc design --print-defaults; docs/config.md).\n"

@@ -11,21 +11,19 @@
 #include "afc/io/input_error.hpp"
 #include "afc/io/json_field.hpp"
 #include "afc/io/sha256.hpp"
+#include "afc/tuning/algorithms.hpp"
 #include "afc/tuning/progress_line.hpp"
 #include "config.hpp"
+#include "number_text.hpp"
 #include "report_figures.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
 namespace {
 
-using io::JsonField;
+using number_text::exact;
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+using io::JsonField;
 
 tuning::SearchOptions read_stage(const JsonField& f) {
   f.require_only({"algorithm", "max_evaluations", "seed", "initial_step", "relative_tolerance",
@@ -33,10 +31,7 @@ tuning::SearchOptions read_stage(const JsonField& f) {
   tuning::SearchOptions s;
   s.algorithm = f.at("algorithm").string();
   if (!tuning::is_derivative_free_algorithm(s.algorithm)) {
-    f.at("algorithm")
-        .fail("'" + s.algorithm +
-              "' is not a derivative-free NLopt algorithm this command runs (see "
-              "afc list)");
+    f.at("algorithm").fail(tuning::unknown_algorithm_reason(s.algorithm, true));
   }
   const long evaluations = f.at("max_evaluations").integer();
   if (evaluations < 1 || evaluations > 1000000)

@@ -289,22 +289,26 @@ int main(int argc, char** argv) {
   exporter->add_option("--name", export_name, "name of the generated function (a C++ identifier)");
 
   std::string reproduce_config, reproduce_out = "out";
-  bool reproduce_plots = false, reproduce_list = false;
+  bool reproduce_plots = false, reproduce_report = false, reproduce_list = false;
   CLI::App* reproduce = app.add_subcommand(
       "reproduce",
       "Run one of the papers' simulation examples and compare with the paper.\n"
       "CONFIG (YAML, format afc-reproduce) names the reproduction and its options; each\n"
       "examples/seed*/reproduce.yaml is one. Writes OUT/run<k>.csv (one per case), "
       "OUT/findings.json\n"
-      "(afc's numbers next to the paper's), OUT/summary.txt and, with --plots, the figures.\n"
+      "(afc's numbers next to the paper's, checked where the paper prints a number or bound),\n"
+      "OUT/summary.txt and, with --plots, the figures; --report adds every run's figures and\n"
+      "OUT/report.html (the checks as a table, pass/fail, and every figure; docs/reports.md).\n"
       "Example: afc reproduce examples/seed004_two_link_robot/reproduce.yaml --out out/seed004 "
-      "--plots\n"
+      "--report\n"
       "         afc reproduce --list\n"
-      "Exit code 0: ran (a diverged case is a finding, listed in the summary); 1: failure;\n"
-      "2: bad input.");
+      "Exit code 0: ran (a diverged case or a failed check is a finding, listed in the\n"
+      "summary); 1: failure; 2: bad input.");
   reproduce->add_option("config", reproduce_config, "reproduction configuration (YAML)");
   reproduce->add_option("--out", reproduce_out, "output directory (created if missing)");
   reproduce->add_flag("--plots", reproduce_plots, "also draw the paper's figures as PNG (gnuplot)");
+  reproduce->add_flag("--report", reproduce_report,
+                      "also draw every run's figures (SVG, PNG) and write OUT/report.html");
   reproduce->add_flag("--list", reproduce_list, "list the registered reproductions");
 
   std::string report_dir, report_out;
@@ -393,7 +397,8 @@ int main(int argc, char** argv) {
         std::cerr << "error: reproduce: give a CONFIG file (or --list)\n";
         return afc::cli::kExitBadInput;
       }
-      return afc::cli::run_reproduce(reproduce_config, reproduce_out, reproduce_plots, std::cout);
+      return afc::cli::run_reproduce(reproduce_config, reproduce_out, reproduce_plots,
+                                     reproduce_report, std::cout);
     }
   } catch (const afc::io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -5,18 +5,22 @@
 namespace afc::cli {
 
 void add_frozen_bounds(const io::FrozenFile& frozen, RunFigures& run) {
+  add_scheme_bounds(frozen.controller, run);
+}
+
+void add_scheme_bounds(const io::SchemeParams& params, RunFigures& run) {
   auto limit = [&run](double value, const char* label) {
     if (std::isfinite(value) && value > 0.0)
       run.control_bounds.push_back({value, label});
   };
-  if (const auto* c = std::get_if<runtime::GpRobustFnnParams>(&frozen.controller)) {
+  if (const auto* c = std::get_if<runtime::GpRobustFnnParams>(&params)) {
     limit(c->output_limit, "output limit");
     run.parameter_bounds.clear();
     for (Eigen::Index k = 0; k < c->radii.size(); ++k)
       run.parameter_bounds.push_back(double(c->zeta) * c->radii[k]);
-  } else if (const auto* m = std::get_if<runtime::MimoRegularisedFuzzyParams>(&frozen.controller)) {
+  } else if (const auto* m = std::get_if<runtime::MimoRegularisedFuzzyParams>(&params)) {
     limit(m->input_bound, "u_M");
-  } else if (const auto* h = std::get_if<runtime::HybridPetriFnnParams>(&frozen.controller)) {
+  } else if (const auto* h = std::get_if<runtime::HybridPetriFnnParams>(&params)) {
     limit(h->output_limit, "output limit");
     // Blocks theta_f1..p, theta_g11..pp, theta_D1..p (HybridPetriFnnController::consequent_norm).
     run.parameter_bounds.clear();
@@ -27,7 +31,7 @@ void add_frozen_bounds(const io::FrozenFile& frozen, RunFigures& run) {
     add(h->theta_f0.cols(), h->band_f);
     add(h->theta_g0.cols(), h->band_g);
     add(h->theta_d0.cols(), h->band_d);
-  } else if (const auto* o = std::get_if<runtime::ObserverIt2FnnParams>(&frozen.controller)) {
+  } else if (const auto* o = std::get_if<runtime::ObserverIt2FnnParams>(&params)) {
     limit(o->output_limit, "output limit");
   }
 }

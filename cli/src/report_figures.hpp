@@ -17,6 +17,9 @@ namespace afc::cli {
 /// eq. (10); hybrid_petri_fnn: the bands of theta_f, theta_g, theta_D in its block order).
 void add_frozen_bounds(const io::FrozenFile& frozen, RunFigures& run);
 
+/// The same bounds from the parameters of a run that has no frozen file (afc reproduce).
+void add_scheme_bounds(const io::SchemeParams& params, RunFigures& run);
+
 /// Draws `run`'s figures into `directory` as SVG and PNG, then writes directory/report.html with
 /// `summary` and `details` (see write_html_report); logs "wrote PATH" for the page. Returns the
 /// page's path. Throws std::runtime_error when gnuplot fails.

@@ -30,7 +30,7 @@ Run simulate_run(const std::string& label, const design::Plant& plant, Controlle
   o.record_trace = true;
   o.trace_every = trace_every;
   design::SimulationResult r = design::simulate(plant, controller, scenario, o);
-  return Run{label, std::move(r.trace), std::move(r.metrics)};
+  return Run{label, std::move(r.trace), std::move(r.metrics), std::nullopt};
 }
 
 /// The option `key` (seconds of simulated time): > 0 and at most 1e5 s (a longer run is a typo,

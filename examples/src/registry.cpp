@@ -1,8 +1,48 @@
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common.hpp"
 
 namespace afc::examples {
+
+bool Check::passes(double value) const {
+  switch (kind) {
+    case Kind::kNone:
+      return true;
+    case Kind::kNear:
+      return std::abs(value - target) <= tolerance;
+    case Kind::kAtMost:
+      return value <= target + tolerance;
+    case Kind::kAtLeast:
+      return value >= target - tolerance;
+  }
+  return false;
+}
+
+std::string Check::condition() const {
+  std::ostringstream s;
+  s.precision(6);
+  switch (kind) {
+    case Kind::kNone:
+      return "-";
+    case Kind::kNear:
+      if (tolerance == 0.0)
+        s << "= " << target;
+      else
+        s << "|afc - " << target << "| <= " << tolerance;
+      break;
+    case Kind::kAtMost:
+      s << "<= " << target;
+      break;
+    case Kind::kAtLeast:
+      s << ">= " << target;
+      break;
+  }
+  if (kind != Kind::kNear && tolerance > 0.0)
+    s << " (slack " << tolerance << ")";
+  return s.str();
+}
 
 const std::vector<Reproduction>& reproductions() {
   static const std::vector<Reproduction> all = {

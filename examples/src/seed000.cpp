@@ -47,15 +47,18 @@ ReproductionResult drift(const io::JsonField& options) {
         design::rk4_step(loop, t, h, s, w);
     }
     const double norm = std::hypot(s[2], s[3]);
+    const bool gradient = law == runtime::AdaptationLaw::kGradient;
+    // (32) in closed form; the RK4 run (h = 1 ms) follows it to 1e-6 relative.
+    const double closed = std::sqrt(0.5) * std::pow(1.0 + duration, 1.0 / 7.0);
+    const double bound = zeta * radius;
     out.findings.push_back(
         {"||a_hat(" + std::to_string(static_cast<int>(duration)) + ")||, " + run.label, norm,
-         law == runtime::AdaptationLaw::kGradient
-             ? "(1/sqrt 2)(1+t)^(1/7) = " +
-                   std::to_string(std::sqrt(0.5) * std::pow(1.0 + duration, 1.0 / 7.0))
-             : "<= zeta m_a",
-         "grows without bound under the gradient law"});
+         gradient ? "(1/sqrt 2)(1+t)^(1/7) = " + std::to_string(closed) : "<= zeta m_a",
+         "grows without bound under the gradient law",
+         gradient ? Check::near(closed, 1e-6 * closed) : Check::at_most(bound, 1e-6 * bound)});
     out.findings.push_back({"max ||a_hat|| over the run, " + run.label, largest,
-                            law == runtime::AdaptationLaw::kGradient ? "-" : "<= zeta m_a", ""});
+                            gradient ? "-" : "<= zeta m_a", "",
+                            gradient ? Check{} : Check::at_most(bound, 1e-6 * bound)});
     run.metrics.simulated_time = duration;
     out.runs.push_back(std::move(run));
   }
@@ -103,6 +106,7 @@ ReproductionResult robustness(const io::JsonField& options) {
     out.runs.push_back(simulate_run(
         yf > 0 ? "robust, y_f = " + std::to_string(static_cast<int>(yf)) : "non-robust, y_f = 0",
         plant, controller, s, 100));
+    out.runs.back().scheme = d.params;
     const Run& r = out.runs.back();
     out.findings.push_back({"ISE, " + r.label, r.metrics.ise, "-", ""});
     out.findings.push_back({"max |e| for t >= 2 s, " + r.label, r.metrics.max_error_after_transient,

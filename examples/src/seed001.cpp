@@ -47,13 +47,15 @@ ReproductionResult run(const io::JsonField& options) {
     runtime::ObserverIt2FnnController<double> controller(p);
     const std::string label = std::string("compensator ") + kNames[static_cast<int>(form)];
     out.runs.push_back(simulate_run(label, arm, controller, s, 10));
+    out.runs.back().scheme = p;
     const Run& r = out.runs.back();
-    out.findings.push_back({"diverged, " + label, r.metrics.diverged ? 1.0 : 0.0, "0", ""});
+    out.findings.push_back(
+        {"diverged, " + label, r.metrics.diverged ? 1.0 : 0.0, "0", "", Check::near(0.0, 0.0)});
     out.findings.push_back({"max |e_i| for t >= 5 s, " + label, r.metrics.max_error_after_transient,
-                            "within ~1 (Fig. 8 axis)", ""});
+                            "within ~1 (Fig. 8 axis)", "", Check::at_most(1.0)});
     out.findings.push_back({"max |u_i| for t >= 1 s, " + label,
                             std::max(max_abs(r.trace, "u1", 1.0), max_abs(r.trace, "u2", 1.0)),
-                            "within ~200 (Fig. 9 axis)", ""});
+                            "within ~200 (Fig. 9 axis)", "", Check::at_most(200.0)});
   }
   out.figures.push_back({"tracking.png",
                          "Fig. 8: y_1, y_2 and r (first run)",
@@ -171,13 +173,17 @@ ReproductionResult flexible_joint(const io::JsonField& options) {
   out.runs.push_back(simulate_run(
       printed ? "gains of the printed P (poles -8,-8,-9,-9 / -25)" : "text gains (poles -10 / -20)",
       plant, controller, s, 10));
+  out.runs.back().scheme = seed001_example1_params(printed);
   const Run& r = out.runs.back();
-  out.findings.push_back({"diverged", r.metrics.diverged ? 1.0 : 0.0, "0", ""});
+  out.findings.push_back(
+      {"diverged", r.metrics.diverged ? 1.0 : 0.0, "0", "", Check::near(0.0, 0.0)});
   out.findings.push_back(
       {"max |e| for t >= 10 s", r.metrics.max_error_after_transient, "small (Fig. 4)", ""});
   out.findings.push_back({"max |u|", r.metrics.max_abs_u, "within ~500 (Fig. 5 axis)",
-                          "the peak is the first samples: observer peaking (K_o up to 3.9e5)"});
-  out.findings.push_back({"max |u| for t >= 1 s", max_abs(r.trace, "u", 1.0), "within ~500", ""});
+                          "the peak is the first samples: observer peaking (K_o up to 3.9e5)",
+                          Check::at_most(500.0)});
+  out.findings.push_back({"max |u| for t >= 1 s", max_abs(r.trace, "u", 1.0), "within ~500", "",
+                          Check::at_most(500.0)});
   out.figures.push_back({"tracking.png",
                          "Fig. 4: y and y_r",
                          "z_1 [rad]",
@@ -221,6 +227,7 @@ ReproductionResult type1_vs_type2(const io::JsonField& options) {
       s.initial_state = Eigen::Vector4d(0.5, 0.0, 0.5, 0.0);  // not given; specs 8.3 hint
     out.runs.push_back(simulate_run(
         c.label, c.example == 2 ? static_cast<const design::Plant&>(arm) : pendulums, sums, s, 10));
+    out.runs.back().scheme = p;
     const std::string tag = std::string(", ") + c.label;
     const bool ex2 = c.example == 2;
     auto paper = [&](double t1_2, double t2_2, double t1_3, double t2_3) {
@@ -242,8 +249,8 @@ ReproductionResult type1_vs_type2(const io::JsonField& options) {
     out.findings.push_back({"sum u1^2" + tag, sums.u[0], paper(30825, 18574, 14102, 13940), ""});
     out.findings.push_back(
         {"sum u2^2" + tag, sums.u[1], paper(906.1204, 977.7816, 18181, 18342), ""});
-    out.findings.push_back(
-        {"diverged" + tag, out.runs.back().metrics.diverged ? 1.0 : 0.0, "0", ""});
+    out.findings.push_back({"diverged" + tag, out.runs.back().metrics.diverged ? 1.0 : 0.0, "0", "",
+                            Check::near(0.0, 0.0)});
   }
   std::vector<Curve> ex2, ex3;
   for (int i = 0; i < 6; ++i)

@@ -50,13 +50,15 @@ ReproductionResult run(const io::JsonField& options) {
     char label[32];
     std::snprintf(label, sizeof label, "alpha = %.2f", alpha);
     Run r = simulate_run(label, plant, controller, s, 10);
+    r.scheme = p;
     append_running_cost(r.trace, {"e"}, "J");
     out.findings.push_back({std::string("J(") + std::to_string(static_cast<int>(duration)) +
                                 ") = (1/2) int e^2 dt, " + label,
                             0.5 * r.metrics.ise, "~1e-3 (Fig. 8, x10^-3 axis)",
-                            "paper's probable order: 0.1 > 0.99 > 0.75 > 0.5 > 0.2 > 0.3"});
-    out.findings.push_back(
-        {std::string("max |u|, ") + label, r.metrics.max_abs_u, "<= 100 (Fig. 7)", ""});
+                            "paper's probable order: 0.1 > 0.99 > 0.75 > 0.5 > 0.2 > 0.3",
+                            Check::at_most(5e-3)});
+    out.findings.push_back({std::string("max |u|, ") + label, r.metrics.max_abs_u,
+                            "<= 100 (Fig. 7)", "", Check::at_most(100.0)});
     out.runs.push_back(std::move(r));
   }
   // Fig. 5-7 show alpha = 0.3; use it when swept, else the first run.
@@ -149,11 +151,12 @@ void two_output_figures(ReproductionResult& out, const char* name) {
 }
 
 void two_output_findings(ReproductionResult& out, const Run& r) {
-  out.findings.push_back({"diverged, " + r.label, r.metrics.diverged ? 1.0 : 0.0, "0", ""});
+  out.findings.push_back(
+      {"diverged, " + r.label, r.metrics.diverged ? 1.0 : 0.0, "0", "", Check::near(0.0, 0.0)});
   out.findings.push_back({"max |e_i| for t >= 5 s, " + r.label, r.metrics.max_error_after_transient,
                           "\"quickly track\" (figures only)", ""});
-  out.findings.push_back(
-      {"max |u_i|, " + r.label, r.metrics.max_abs_u, "within -100..150 (axis)", ""});
+  out.findings.push_back({"max |u_i|, " + r.label, r.metrics.max_abs_u, "within -100..150 (axis)",
+                          "", Check::at_most(150.0)});
 }
 
 ReproductionResult coupled(const io::JsonField& options) {
@@ -178,6 +181,7 @@ ReproductionResult coupled(const io::JsonField& options) {
     char label[32];
     std::snprintf(label, sizeof label, "alpha = %.2f", alpha);
     out.runs.push_back(simulate_run(label, plant, controller, s, 10));
+    out.runs.back().scheme = seed002_case2_params(alpha);
     two_output_findings(out, out.runs.back());
   }
   two_output_figures(out, "Figs. 10-14");
@@ -210,6 +214,7 @@ ReproductionResult robot(const io::JsonField& options) {
     s.transient = 5.0;
     runtime::HybridPetriFnnController<double> controller(seed002_robot_params(alpha, rho, xh0[c]));
     out.runs.push_back(simulate_run("case " + std::to_string(c + 1), arm, controller, s, 10));
+    out.runs.back().scheme = seed002_robot_params(alpha, rho, xh0[c]);
     two_output_findings(out, out.runs.back());
   }
   two_output_figures(out, "Figs. 16-20");

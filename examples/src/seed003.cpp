@@ -49,6 +49,7 @@ ReproductionResult run(const io::JsonField& options) {
       std::snprintf(label, sizeof label, "rho = %.2g, %s", rho,
                     fn ? "with FN (55)" : "without FN (54)");
       Run r = simulate_run(label, plant, controller, s, every);
+      r.scheme = p;
       // psi error against the reference model psi_m (x3 = psi).
       const std::size_t psi = column(r.trace, "x3");
       r.trace.columns.push_back("psi_error");
@@ -65,8 +66,8 @@ ReproductionResult run(const io::JsonField& options) {
           rho == 0.5 ? (fn ? "1.8 %" : "4.1 %") : (rho == 0.1 ? (fn ? "0.86 %" : "2.15 %") : "-");
       out.findings.push_back({std::string("max |psi - psi_m| on [3, 5] s, ") + label, worst, paper,
                               "steady-state error relative to the unit step"});
-      out.findings.push_back(
-          {std::string("max |tau|, ") + label, r.metrics.max_abs_u, "<= 200", "Figs. 3h/4h axes"});
+      out.findings.push_back({std::string("max |tau|, ") + label, r.metrics.max_abs_u, "<= 200",
+                              "Figs. 3h/4h axes", Check::at_most(200.0)});
       out.runs.push_back(std::move(r));
     }
   }

@@ -39,14 +39,19 @@ ReproductionResult run(const io::JsonField& options) {
     const std::string label =
         std::isfinite(bound) ? "u_M = " + std::to_string(static_cast<int>(bound)) : "no bound";
     out.runs.push_back(simulate_run(label, arm, controller, paper_scenario(duration), 20));
+    out.runs.back().scheme = seed004_params(bound);
     const Run& r = out.runs.back();
     const std::string tag = std::isfinite(bound) ? " (" + label + ")" : " (no bound)";
     const double max_u = std::max(max_value(r.trace, "u1"), max_value(r.trace, "u2"));
     const double min_u = std::min(min_value(r.trace, "u1"), min_value(r.trace, "u2"));
-    out.findings.push_back(
-        {"max u" + tag, max_u, std::isfinite(bound) ? "<= u_M" : "333.7",
-         std::isfinite(bound) ? "" : "theta(0) is not published; afc uses theta_gii(0) = 1"});
-    out.findings.push_back({"min u" + tag, min_u, std::isfinite(bound) ? ">= -u_M" : "-291.4", ""});
+    // The bound (36) holds exactly; the unbounded run's extremes depend on the unpublished
+    // theta(0).
+    const bool bounded = std::isfinite(bound);
+    out.findings.push_back({"max u" + tag, max_u, bounded ? "<= u_M" : "333.7",
+                            bounded ? "" : "theta(0) is not published; afc uses theta_gii(0) = 1",
+                            bounded ? Check::at_most(bound) : Check{}});
+    out.findings.push_back({"min u" + tag, min_u, bounded ? ">= -u_M" : "-291.4", "",
+                            bounded ? Check::at_least(-bound) : Check{}});
     out.findings.push_back(
         {"max |e_i| for t >= 5 s" + tag, r.metrics.max_error_after_transient, "-", ""});
     out.findings.push_back({"delta at the end" + tag, controller.delta(), "-",

@@ -38,6 +38,10 @@ const BadCase kCases[] = {
      "controller.adaptation.radii: expected 4 numbers, got 2", "radii:"},
     {"bad_algorithm", "algorithm: LN_BOBYQA", "algorithm: LD_LBFGS",
      "tuning.algorithm: 'LD_LBFGS' is not a derivative-free NLopt algorithm", "algorithm:"},
+    {"misspelt_algorithm", "algorithm: LN_BOBYQA", "algorithm: ln_bobyq",
+     "tuning.algorithm: 'ln_bobyq' is not a derivative-free NLopt algorithm, ipopt, ipopt_fd or "
+     "ceres_lm (closest: LN_BOBYQA, ",
+     "algorithm:"},
     {"start_outside_bounds", "{name: learning_rate, min: 1.0,", "{name: learning_rate, min: 11.0,",
      "tuning.parameters[2]: the controller's value of learning_rate lies outside [min, max]",
      "{name: learning_rate, min: 11.0,"},

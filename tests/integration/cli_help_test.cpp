@@ -52,5 +52,31 @@ TEST(AfcList, ShowsEveryRegisteredOptimiserAndExample) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
 }
 
+// The refusal of an unknown algorithm offers registered names only, nearest first: every
+// registered name with its last character dropped (edit distance 1) is answered with that name.
+TEST(UnknownAlgorithm, OffersTheClosestRegisteredNames) {
+  for (const tuning::TuningAlgorithm& a : tuning::tuning_algorithms()) {
+    const std::string typo = a.name.substr(0, a.name.size() - 1);
+    if (tuning::is_tuning_algorithm(typo))
+      continue;  // a registered name in its own right: accepted, not refused
+    const std::string reason = tuning::unknown_algorithm_reason(typo, false);
+    const std::size_t open = reason.find("(closest: "), close = reason.find("; see afc list)");
+    ASSERT_NE(open, std::string::npos) << reason;
+    ASSERT_NE(close, std::string::npos) << reason;
+    const std::string offered = reason.substr(open + 10, close - open - 10);
+    EXPECT_NE((", " + offered + ", ").find(", " + a.name + ", "), std::string::npos) << reason;
+    std::size_t names = 1;
+    for (std::size_t at = 0; (at = offered.find(", ", at)) != std::string::npos; at += 2)
+      ++names;
+    EXPECT_EQ(names, 3u) << reason;
+  }
+  // Case is ignored when ranking; afc-tune configs are offered the gradient back ends too.
+  EXPECT_NE(tuning::unknown_algorithm_reason("IPOPT_FDD", false).find("(closest: ipopt_fd, "),
+            std::string::npos);
+  // The stages of the seed examples' tune files run NLopt only: no gradient back end offered.
+  const std::string stage = tuning::unknown_algorithm_reason("ipopt_fdd", true);
+  EXPECT_EQ(stage.find("ipopt", stage.find("(closest: ")), std::string::npos) << stage;
+}
+
 }  // namespace
 }  // namespace afc::test

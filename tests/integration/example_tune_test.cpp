@@ -82,6 +82,21 @@ TEST(ExampleTune, BadExampleFilesAreRefusedWithTheField) {
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("tuning.optimiser"), std::string::npos) << e.what();
   }
+  // A misspelt stage algorithm is answered with the registry's closest derivative-free names.
+  try {
+    parse_example_tune_config(
+        "format: afc-tune-example\nversion: 1\nexample: seed002_pendulum\n"
+        "tuning: {optimiser: [{algorithm: ln_sbplx_, max_evaluations: 3}], "
+        "cost: {ise_weight: 1}}\n",
+        "x.yaml");
+    FAIL() << "expected an error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'ln_sbplx_' is not a derivative-free NLopt algorithm "
+                                         "this command runs (closest: LN_SBPLX"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("; see afc list)"), std::string::npos) << e.what();
+  }
   EXPECT_TRUE(is_example_tune_config("# c\nformat: afc-tune-example\n"));
   EXPECT_FALSE(is_example_tune_config("format: afc-tune\n"));
 }

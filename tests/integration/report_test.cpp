@@ -62,7 +62,7 @@ std::set<std::string> listed_figures(const std::string& html) {
   if (begin == std::string::npos || end == std::string::npos)
     return names;
   const std::string list = html.substr(begin, end - begin);
-  const std::regex link("href=\"#fig-([a-z_]+)\"");
+  const std::regex link("href=\"#fig-([a-z0-9_]+)\"");
   for (std::sregex_iterator it(list.begin(), list.end(), link), last; it != last; ++it)
     names.insert((*it)[1]);
   return names;
@@ -164,6 +164,51 @@ TEST(Report, SimulateReportOfTheTunedFileShowsEveryFigure) {
   const std::set<std::string> replay_figures = {"tracking", "error", "control", "parameters"};
   EXPECT_EQ(listed_figures(html), replay_figures);
   expect_every_figure_shown(page, replay_figures, scratch);
+}
+
+// The row of the findings table whose first cell is `finding` (empty when absent).
+std::string table_row(const std::string& html, const std::string& finding) {
+  const std::size_t at = html.find("<tr><td>" + finding + "</td>");
+  return at == std::string::npos ? "" : html.substr(at, html.find("</tr>", at) - at);
+}
+
+// afc reproduce --report on the quickest example folder's config with a report (seed 001's
+// flexible joint, one 40 s run: ~2.5 s): the run's tracking, error, control and parameter figures,
+// the paper's figure layout, and the checks against the paper as a table.
+TEST(Report, ReproduceReportShowsTheRunsFiguresAndThePaperChecks) {
+  const test::ScratchDir scratch("report-reproduce");
+  const fs::path out = scratch.path() / "out";
+  const test::CommandResult r = test::run_afc(
+      "reproduce '" + test::source_path("examples/seed001_flexible_joint/reproduce.yaml").string() +
+          "' --out '" + out.string() + "' --report",
+      scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const fs::path page = out / "report.html";
+  ASSERT_TRUE(fs::exists(page));
+  const std::string html = test::read_text(page);
+  expect_self_contained(html);
+  const std::set<std::string> expected = {"run1_tracking",   "run1_error",      "run1_control",
+                                          "run1_parameters", "paper_tracking",  "paper_error",
+                                          "paper_control",   "paper_parameters"};
+  EXPECT_EQ(listed_figures(html), expected);
+  for (const char* figure : {"tracking", "error", "control", "parameters"}) {
+    EXPECT_TRUE(fs::exists(out / "run1" / (std::string(figure) + ".svg"))) << figure;
+    EXPECT_TRUE(fs::exists(out / "run1" / (std::string(figure) + ".png"))) << figure;
+  }
+  // The table: afc's value, the paper's, the condition and the verdict. After the first second
+  // |u| stays inside Fig. 5's axis (500); the overall peak is the high-gain observer's peaking in
+  // the first samples (K_o up to 3.9e5, docs/reproductions.md) and fails that bound.
+  EXPECT_NE(table_row(html, "diverged").find("<td>0</td><td>= 0</td><td>pass</td>"),
+            std::string::npos)
+      << table_row(html, "diverged");
+  const std::string after_first_second = table_row(html, "max |u| for t &gt;= 1 s");
+  EXPECT_NE(after_first_second.find("<td>&lt;= 500</td><td>pass</td>"), std::string::npos)
+      << after_first_second;
+  EXPECT_NE(table_row(html, "max |u|").find("<td>&lt;= 500</td><td>FAIL</td>"), std::string::npos)
+      << table_row(html, "max |u|");
+  EXPECT_NE(table_row(html, "max |e| for t &gt;= 10 s").find("<td>not checked</td>"),
+            std::string::npos);
+  expect_every_figure_shown(page, expected, scratch);
 }
 
 TEST(Report, TextIsEscapedAndBase64MatchesRfc4648) {

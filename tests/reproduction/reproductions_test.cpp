@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "afc/examples/reproduction.hpp"
@@ -19,15 +20,37 @@ struct Outcome {
   std::map<std::string, double> value;
 };
 
-Outcome reproduce(const std::string& name,
-                  const nlohmann::json& options = nlohmann::json::object()) {
+// Runs the reproduction and checks every finding against the paper as `afc reproduce --report`
+// does: each check passes except those named in `differs` (the differences docs/reproductions.md
+// explains), which must fail.
+Outcome reproduce(const std::string& name, const nlohmann::json& options = nlohmann::json::object(),
+                  const std::set<std::string>& differs = {}) {
   const io::JsonField field(options, "test", "options");
   Outcome o{find_reproduction(name).run(field), {}};
   for (const Finding& f : o.result.findings) {
     o.value[f.name] = f.value;
-    std::printf("  %-60s %12.6g | %s\n", f.name.c_str(), f.value, f.paper.c_str());
+    std::printf("  %-60s %12.6g | %s  [%s]\n", f.name.c_str(), f.value, f.paper.c_str(),
+                f.check.condition().c_str());
+    EXPECT_EQ(f.check.passes(f.value), differs.count(f.name) == 0)
+        << name << ": " << f.name << " = " << f.value << ", " << f.check.condition();
   }
   return o;
+}
+
+TEST(Reproduction, ChecksCompareWithTheirToleranceAndRefuseNaN) {
+  EXPECT_TRUE(Check::near(2.0, 0.5).passes(2.5));
+  EXPECT_FALSE(Check::near(2.0, 0.5).passes(2.5000001));
+  EXPECT_TRUE(Check::at_most(150.0).passes(150.0));
+  EXPECT_FALSE(Check::at_most(150.0).passes(150.0 + 1e-9));
+  EXPECT_TRUE(Check::at_least(-150.0).passes(-150.0));
+  EXPECT_FALSE(Check::at_least(-150.0).passes(-150.1));
+  EXPECT_TRUE(Check::at_most(1.5, 1e-6).passes(1.5 + 1e-6));
+  for (const Check& c : {Check::near(0.0, 1.0), Check::at_most(1.0), Check::at_least(-1.0)})
+    EXPECT_FALSE(c.passes(std::nan(""))) << c.condition();
+  EXPECT_TRUE(Check{}.passes(std::nan("")));
+  EXPECT_FALSE(Check{}.checked());
+  EXPECT_EQ(Check::at_most(150.0).condition(), "<= 150");
+  EXPECT_EQ(Check::near(0.0, 0.0).condition(), "= 0");
 }
 
 TEST(Reproduction, UnknownNamesAndOptionsAreRejected) {
@@ -74,7 +97,8 @@ TEST(Reproduction, Seed001TwoLinkTracks) {
 // after the first second (the start is observer peaking), for both gain sets (specs A2).
 TEST(Reproduction, Seed001FlexibleJointTracks) {
   for (const char* gains : {"text", "printed_p"}) {
-    const Outcome o = reproduce("seed001_flexible_joint", {{"gains", gains}});
+    // The overall peak is the observer's in the first samples, above Fig. 5's axis.
+    const Outcome o = reproduce("seed001_flexible_joint", {{"gains", gains}}, {"max |u|"});
     EXPECT_EQ(o.value.at("diverged"), 0.0) << gains;
     EXPECT_LT(o.value.at("max |e| for t >= 10 s"), 0.05) << gains;
     EXPECT_LT(o.value.at("max |u| for t >= 1 s"), 500.0) << gains;

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "afc/design/sim/scenario.hpp"
+#include "afc/io/frozen_file.hpp"
 #include "afc/io/json_field.hpp"
 
 namespace afc::examples {
@@ -18,6 +21,10 @@ struct Run {
   std::string label;
   design::Trace trace;
   design::Metrics metrics;
+  /// The parameters the run's controller started from, when it is one of the registered schemes
+  /// (absent for loops that are not, e.g. seed 000's drift): the report draws the bounds they
+  /// carry (input bound u_M, output limit, projection bounds zeta m_theta) on the run's figures.
+  std::optional<io::SchemeParams> scheme;
 };
 
 /// One curve of a figure: `column` of run `run` (or a constant line when run < 0, at `level`).
@@ -35,12 +42,47 @@ struct Figure {
   std::vector<Curve> curves;
 };
 
+/// How a finding is checked against the paper: within `tolerance` of the paper's value, or on the
+/// paper's side of a bound it prints (a figure's axis, u_M) with `tolerance` of slack. kNone: the
+/// paper prints nothing to check against, or a value afc cannot reproduce for a stated reason
+/// (the finding's note and docs/reproductions.md say which).
+struct Check {
+  enum class Kind { kNone, kNear, kAtMost, kAtLeast };
+  Kind kind = Kind::kNone;
+  double target = 0.0;
+  double tolerance = 0.0;
+
+  static Check near(double target, double tolerance) { return {Kind::kNear, target, tolerance}; }
+  static Check at_most(double bound, double tolerance = 0.0) {
+    return {Kind::kAtMost, bound, tolerance};
+  }
+  static Check at_least(double bound, double tolerance = 0.0) {
+    return {Kind::kAtLeast, bound, tolerance};
+  }
+  bool checked() const { return kind != Kind::kNone; }
+  /// False for NaN; true for every value when not checked.
+  bool passes(double value) const;
+  /// The condition on afc's value, e.g. "|afc - 1.35727| <= 1.36e-06", "<= 150", ">= -150"; "-"
+  /// when not checked.
+  std::string condition() const;
+};
+
 /// A number afc measured, next to what the paper prints (or "-" when it prints nothing).
 struct Finding {
+  Finding() = default;
+  Finding(std::string name_, double value_, std::string paper_, std::string note_,
+          Check check_ = {})
+      : name(std::move(name_)),
+        value(value_),
+        paper(std::move(paper_)),
+        note(std::move(note_)),
+        check(check_) {}
+
   std::string name;
   double value = 0.0;
   std::string paper;
   std::string note;
+  Check check;
 };
 
 struct ReproductionResult {

@@ -25,4 +25,11 @@ std::vector<TuningAlgorithm> derivative_free_algorithms();
 /// is_tuning_algorithm accepts.
 std::vector<TuningAlgorithm> tuning_algorithms();
 
+/// The reason a config's algorithm `name` is refused, built from the registry: the up to three
+/// registered names closest to it (edit distance, ignoring case; ties in registry order), e.g.
+/// "'LN_BOBYQ' is not a derivative-free NLopt algorithm, ipopt, ipopt_fd or ceres_lm (closest:
+/// LN_BOBYQA, ...; see afc list)". With `derivative_free_only` only derivative_free_algorithms()
+/// are named and offered (the stages of the seed examples' tune files).
+std::string unknown_algorithm_reason(const std::string& name, bool derivative_free_only);
+
 }  // namespace afc::tuning
