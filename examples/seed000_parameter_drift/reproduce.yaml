@@ -1,6 +1,6 @@
 # Seed 000 (Wang, Leu, Hsu 2001), Example 1: parameter drift of the gradient law and its cure by
 # the generalized projection.
-# Run:  afc reproduce examples/seed000_parameter_drift/reproduce.yaml --out out/seed000-drift --plots
+# Run:  afc reproduce examples/seed000_parameter_drift/reproduce.yaml --out out/seed000-drift --report
 format: afc-reproduce
 version: 1
 reproduction: seed000_parameter_drift

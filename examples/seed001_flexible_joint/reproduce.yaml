@@ -1,6 +1,6 @@
 # Seed 001 (Mohammadzadeh & Hashemzadeh 2015), Example 1: the single-link flexible-joint robot in its
 # companion coordinates, tracking the prefiltered sine 10/(s+10) sin t under input noise.
-# Run:  afc reproduce examples/seed001_flexible_joint/reproduce.yaml --out out/seed001-ex1 --plots
+# Run:  afc reproduce examples/seed001_flexible_joint/reproduce.yaml --out out/seed001-ex1 --report
 format: afc-reproduce
 version: 1
 reproduction: seed001_flexible_joint

@@ -1,6 +1,6 @@
 # Seed 001 (Mohammadzadeh & Hashemzadeh 2015), Table 1: type-1 against type-2 sets on Example 2
 # (two-link arm) and Example 3 (coupled pendulums with a moving spring). T_P is not given.
-# Run:  afc reproduce examples/seed001_type1_vs_type2/reproduce.yaml --out out/seed001-table1 --plots
+# Run:  afc reproduce examples/seed001_type1_vs_type2/reproduce.yaml --out out/seed001-table1 --report
 format: afc-reproduce
 version: 1
 reproduction: seed001_type1_vs_type2

@@ -1,6 +1,6 @@
 # Seed 002 (Chien et al. 2012), Example 1 case 1: the pendulum with the hybrid direct/indirect
 # Petri FNN output-feedback controller, alpha swept as in Fig. 8.
-# Run:  afc reproduce examples/seed002_pendulum_alpha_sweep/reproduce.yaml --out out/seed002 --plots
+# Run:  afc reproduce examples/seed002_pendulum_alpha_sweep/reproduce.yaml --out out/seed002 --report
 format: afc-reproduce
 version: 1
 reproduction: seed002_pendulum_alpha_sweep

@@ -1,6 +1,6 @@
 # Seed 002 (Chien et al. 2012), Example 2: the two-link rigid arm with gravity from the four initial
 # states of Table 1. The paper publishes no design values for this example.
-# Run:  afc reproduce examples/seed002_two_link_robot/reproduce.yaml --out out/seed002-robot --plots
+# Run:  afc reproduce examples/seed002_two_link_robot/reproduce.yaml --out out/seed002-robot --report
 format: afc-reproduce
 version: 1
 reproduction: seed002_two_link_robot

@@ -1,7 +1,7 @@
 # Seed 003 (Yu 2004), Section 4: unit step of the gyroscope's psi under a delayed-state disturbance
 # and w = 2 sin t, rho = 0.5 (Fig. 3) and 0.1 (Fig. 4), without (54) and with (55) the
 # fuzzy-neural part, on the spec's surrogate plant.
-# Run:  afc reproduce examples/seed003_gyroscope/reproduce.yaml --out out/seed003 --plots
+# Run:  afc reproduce examples/seed003_gyroscope/reproduce.yaml --out out/seed003 --report
 format: afc-reproduce
 version: 1
 reproduction: seed003_gyroscope

@@ -1,5 +1,5 @@
 # Seed 004 (Song, Fang, Liu, Lu 2020), Section 5: the two-link robot tracking sin t on both joints.
-# Run:  afc reproduce examples/seed004_two_link_robot/reproduce.yaml --out out/seed004 --plots
+# Run:  afc reproduce examples/seed004_two_link_robot/reproduce.yaml --out out/seed004 --report
 format: afc-reproduce
 version: 1
 reproduction: seed004_two_link_robot

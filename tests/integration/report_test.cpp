@@ -179,7 +179,7 @@ TEST(Report, ReproduceReportShowsTheRunsFiguresAndThePaperChecks) {
   const test::ScratchDir scratch("report-reproduce");
   const fs::path out = scratch.path() / "out";
   const test::CommandResult r = test::run_afc(
-      "reproduce '" + test::source_path("examples/seed001_flexible_joint/reproduce.yaml").string() +
+      "reproduce '" + test::source_path("examples/seed001_flexible_joint/reproduce.yaml") +
           "' --out '" + out.string() + "' --report",
       scratch);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;

@@ -85,7 +85,9 @@ TEST(Reproduction, Seed000RobustTermBeatsTheNonRobustBaseline) {
 
 // Seed 001 Example 2: the robust and exact compensators track sin t (Fig. 8: errors within ~1).
 TEST(Reproduction, Seed001TwoLinkTracks) {
-  const Outcome o = reproduce("seed001_two_link_robot");
+  // The literal (36) does not track: its X/(s + eps) has the wrong sign for s < 0 (spec A4).
+  const Outcome o = reproduce("seed001_two_link_robot", nlohmann::json::object(),
+                              {"max |e_i| for t >= 5 s, compensator literal"});
   for (const char* form : {"robust", "exact"}) {
     const std::string tag = std::string(", compensator ") + form;
     EXPECT_EQ(o.value.at("diverged" + tag), 0.0) << form;
