@@ -11,6 +11,17 @@ trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build_dir" --prefix "$scratch/prefix" > "$scratch/install.log"
 afc="$scratch/prefix/bin/afc"
 test -x "$afc"
+
+# Relocatable: the exported targets name their third-party libraries by imported target
+# (LAPACK::LAPACK, PkgConfig::MUPARSER, ...), which afcConfig.cmake finds on the consumer's
+# machine, never by a path of this one.
+by_path=$(find "$scratch/prefix" -name 'afc*Targets*.cmake' -exec grep -h 'INTERFACE_LINK_LIBRARIES' {} + |
+          grep '/' || true)
+if [[ -n "$by_path" ]]; then
+  echo "FAIL: the installed targets link libraries by absolute path:" >&2
+  echo "$by_path" >&2
+  exit 1
+fi
 "$afc" tune "$source_dir/tests/data/quick_tune.yaml" --out "$scratch/tuned" > /dev/null
 "$afc" export "$scratch/tuned/params.afc.json" --format cpp-header --out "$scratch/controller.hpp"
 
