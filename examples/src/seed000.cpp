@@ -54,7 +54,7 @@ ReproductionResult drift(const io::JsonField& options) {
     out.findings.push_back(
         {"||a_hat(" + std::to_string(static_cast<int>(duration)) + ")||, " + run.label, norm,
          gradient ? "(1/sqrt 2)(1+t)^(1/7) = " + std::to_string(closed) : "<= zeta m_a",
-         "grows without bound under the gradient law",
+         gradient ? "grows without bound under the gradient law" : "",
          gradient ? Check::near(closed, 1e-6 * closed) : Check::at_most(bound, 1e-6 * bound)});
     out.findings.push_back({"max ||a_hat|| over the run, " + run.label, largest,
                             gradient ? "-" : "<= zeta m_a", "",
