@@ -1,5 +1,5 @@
 # The `afc` command: a thin front end over the layers (YAML in, files and reports out).
-add_library(afc_cli STATIC src/commands.cpp src/config.cpp src/csv_export.cpp src/design_command.cpp src/example_tune_command.cpp src/list_command.cpp src/plots.cpp src/reproduce_command.cpp src/report_command.cpp
+add_library(afc_cli STATIC src/commands.cpp src/config.cpp src/csv_export.cpp src/design_command.cpp src/example_tune_command.cpp src/list_command.cpp src/plots.cpp src/reproduce_command.cpp src/scheme_config.cpp src/scheme_defaults.cpp src/report_command.cpp
             src/report.cpp src/report_figures.cpp src/solve_command.cpp src/yaml_json.cpp)
 target_include_directories(afc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(afc_cli PUBLIC afc_tuning afc_examples PRIVATE yaml-cpp)

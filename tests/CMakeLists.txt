@@ -54,6 +54,7 @@ afc_add_test_suite(integration_tests LABEL integration
           integration/design_command_test.cpp integration/cli_help_test.cpp
           integration/config_location_test.cpp integration/warm_start_config_test.cpp
           integration/example_replay_test.cpp integration/path_tunable_test.cpp
+          integration/scheme_config_test.cpp
   LIBS afc_cli)
 target_compile_definitions(integration_tests PRIVATE AFC_BINARY="$<TARGET_FILE:afc>"
                            AFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFC_CXX_COMPILER="${CMAKE_CXX_COMPILER}"

@@ -17,6 +17,7 @@
 #include "config.hpp"
 #include "plots.hpp"
 #include "report_figures.hpp"
+#include "scheme_config.hpp"
 
 #ifndef AFC_VERSION
 #define AFC_VERSION "unknown"
@@ -347,10 +348,11 @@ Replay replay_frozen_file(const std::string& params_path, bool record_trace) {
   if (replay.frozen.scenario.is_object() && replay.frozen.scenario.contains("example"))
     return replay_example_file(params_path, std::move(replay), record_trace);
   if (replay.frozen.scheme != "gp_robust_fnn") {
-    throw io::InputError(params_path, "scheme",
-                         "this " + replay.frozen.scheme +
-                             " file names no seed example (scenario.example), and afc simulate "
-                             "reads a plant and scenario block for gp_robust_fnn files only");
+    // Tuned or designed from an afc-tune config of that scheme (scheme_config.hpp).
+    SchemeReplay run = replay_scheme_file(replay.frozen, params_path, record_trace);
+    replay.result = std::move(run.result);
+    replay.cost = run.cost;
+    return replay;
   }
   const runtime::GpRobustFnnParams& frozen =
       io::parameters<runtime::GpRobustFnnParams>(replay.frozen, params_path);

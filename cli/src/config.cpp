@@ -9,6 +9,7 @@
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/sha256.hpp"
+#include "scheme_config.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -144,7 +145,10 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
                   "initial_consequents", "adaptation", "robust", "b_hat", "nominal_point",
                   "output_limit"});
   if (c.at("scheme").string() != "gp_robust_fnn") {
-    c.at("scheme").fail("unknown scheme '" + c.at("scheme").string() + "' (known: gp_robust_fnn)");
+    std::string known;
+    for (const char* name : io::kSchemeNames)
+      known += (known.empty() ? "" : ", ") + std::string(name);
+    c.at("scheme").fail("unknown scheme '" + c.at("scheme").string() + "' (known: " + known + ")");
   }
   design::GpRobustFnnSpec spec;
   runtime::GpRobustFnnParams& b = spec.base;
@@ -579,16 +583,30 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   config.name = root.at("name").string();
 
   tuning::TuningProblem& problem = config.problem;
+  config.tree = tree;
   problem.plant = read_plant(root.at("plant"));
   config.plant_json = plant_to_json(root.at("plant"));
+  // The four schemes frozen as given read their controller section as a frozen file's
+  // controller object (scheme_config.hpp); gp_robust_fnn's is a design.
+  if (const JsonField c = root.at("controller"); c.json().is_object() && c.has("scheme") &&
+                                                 c.at("scheme").json().is_string() &&
+                                                 is_frozen_layout_scheme(c.at("scheme").string()))
+    config.scheme = c.at("scheme").string();
+  const bool designed = config.scheme == "gp_robust_fnn";
   if (const auto* c = dynamic_cast<const design::CompanionPlant*>(problem.plant.get());
-      c && (c->output_count() != 1 || c->input_dimension() != 1)) {
+      designed && c && (c->output_count() != 1 || c->input_dimension() != 1)) {
     root.at("plant").fail("gp_robust_fnn controls a plant with one input and one output");
   }
   const int order = problem.plant->state_dimension();
   problem.scenario = read_scenario(root.at("scenario"));
-  problem.spec = read_controller(root.at("controller"), order);
-  problem.scenario.sample_time = problem.spec.base.sample_time;
+  if (designed) {
+    problem.spec = read_controller(root.at("controller"), order);
+    problem.scenario.sample_time = problem.spec.base.sample_time;
+  } else {
+    check_plant_fits(config.scheme, *problem.plant, root.at("plant"));
+    config.scheme_start = read_scheme_controller(root.at("controller"), *problem.plant);
+    problem.scenario.sample_time = root.at("controller").at("sample_time").positive();
+  }
   const std::string why = problem.scenario.validate(*problem.plant);
   if (!why.empty()) {
     const auto colon = why.find(':');
@@ -607,6 +625,8 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
     static const tuning::WarmStart kWarmStarts[] = {tuning::WarmStart::kNone,
                                                     tuning::WarmStart::kIdentification};
     problem.warm_start = kWarmStarts[warm->choice({"none", "identification"})];
+    if (!designed && problem.warm_start != tuning::WarmStart::kNone)
+      warm->fail("identification warm-starts gp_robust_fnn's consequents only");
   }
   if (auto sc = t.find("scenarios")) {
     sc->require_only({"mass_scales", "aggregate", "cvar_alpha", "threads"});
@@ -652,6 +672,13 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
               "' is not a derivative-free NLopt algorithm (e.g. LN_BOBYQA, LN_SBPLX, "
               "GN_CRS2_LM), ipopt, ipopt_fd or ceres_lm");
   }
+  if (!designed && !tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
+    t.at("algorithm")
+        .fail("scheme " + config.scheme +
+              " is tuned by derivative-free NLopt searches only (e.g. LN_BOBYQA, LN_SBPLX, "
+              "GN_CRS2_LM; see afc list); '" +
+              problem.search.algorithm + "' is not one");
+  }
   if (problem.search.algorithm == "ipopt" &&
       !dynamic_cast<const design::InvertedPendulum*>(problem.plant.get())) {
     t.at("algorithm")
@@ -680,6 +707,12 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   for (std::size_t i = 0; i < params.size(); ++i) {
     const JsonField item = params.element(i);
     tuning::TunableParameter p = read_tunable(item);
+    if (!designed && !tuning::is_path_tunable(p.name)) {
+      item.at("name").fail("scheme " + config.scheme +
+                           " tunes fields of the controller section by their path (e.g. "
+                           "controller.eta_f, controller.lambda[0]), not '" +
+                           p.name + "'");
+    }
     for (const auto& other : problem.parameters) {
       if (other.name == p.name)
         item.at("name").fail("'" + p.name + "' is listed twice");
@@ -697,6 +730,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   // Path tunables: each candidate's spec is read again from the controller section with its
   // values written in, so every check of the config applies to it (a value the reader refuses
   // makes an invalid candidate, priced as such, never a crash).
+  if (!designed) {
+    // Checked once more as a whole through the target that will tune it.
+    return config;
+  }
   bool any_path = false;
   for (const auto& p : problem.parameters)
     any_path = any_path || tuning::is_path_tunable(p.name);
@@ -733,6 +770,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
 }
 
 }  // namespace
+
+nlohmann::json::json_pointer tunable_path_pointer(const std::string& path) {
+  return path_pointer(path);
+}
 
 TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   const YamlDocument document = parse_yaml_document(text, path);

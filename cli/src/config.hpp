@@ -8,6 +8,7 @@
 
 #include "afc/design/plants/plant.hpp"
 #include "afc/design/sim/scenario.hpp"
+#include "afc/io/frozen_file.hpp"
 #include "afc/io/json_field.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
 #include "yaml_json.hpp"
@@ -18,7 +19,13 @@ struct TuneConfig {
   std::string path;
   std::string name;    ///< the example's name
   std::string sha256;  ///< of the config file's bytes (provenance)
+  /// controller.scheme. gp_robust_fnn: `problem` holds the design and its tuning; any other
+  /// scheme (scheme_config.hpp): `problem` holds the plant, scenario, variations, path tunables,
+  /// search and cost, and `scheme_start` the configured controller, frozen.
+  std::string scheme = "gp_robust_fnn";
   tuning::TuningProblem problem;
+  io::FrozenFile scheme_start;
+  nlohmann::json tree;  ///< the whole config as read (path tunables write into its controller)
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
   YamlLocations locations;       ///< where each field is written (for later errors about it)
@@ -35,6 +42,9 @@ std::shared_ptr<const design::Plant> read_plant(const io::JsonField& plant);
 nlohmann::json plant_to_json(const io::JsonField& plant);
 design::Scenario read_scenario(const io::JsonField& scenario);
 nlohmann::json scenario_to_json(const design::Scenario& scenario);
+/// "controller.memberships.inputs[0].width" -> /controller/memberships/inputs/0/width. Throws
+/// std::invalid_argument with the reason for a malformed path.
+nlohmann::json::json_pointer tunable_path_pointer(const std::string& path);
 tuning::CostWeights read_cost(const io::JsonField& cost);
 nlohmann::json cost_to_json(const tuning::CostWeights& cost);
 

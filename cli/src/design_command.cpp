@@ -138,8 +138,30 @@ DesignRun design_to_directory(const std::string& config_path, const std::string&
                              {"values", "the paper's (not tuned)"}};
     run.frozen.scenario = {{"example", config.example}, {"case", target->case_names().front()}};
     run.summary = example_summary(config, example, *target, run.frozen);
+  } else if (const TuneConfig config = parse_tune_config(text, config_path);
+             config.scheme != "gp_robust_fnn") {
+    // The controller as configured, with its derived parts computed (scheme_config.hpp).
+    check_output_directory(out_dir);
+    run.frozen = config.scheme_start;
+    run.frozen.provenance = {{"tool", "afc design"},
+                             {"afc_version", AFC_VERSION},
+                             {"created", utc_now()},
+                             {"config", config.path},
+                             {"config_sha256", config.sha256},
+                             {"name", config.name},
+                             {"values", "as configured (not tuned)"}};
+    run.frozen.scenario = {{"plant", config.plant_json},
+                           {"simulation", config.scenario_json},
+                           {"cost", cost_to_json(config.problem.weights)}};
+    std::ostringstream s;
+    s << "afc design: " << config.name << " (" << config.path << ")\n"
+      << "scheme " << config.scheme << ", as configured; certificate (checked again when the "
+      << "file is loaded):\n";
+    const nlohmann::json certificate = io::to_json(run.frozen).at("certificate");
+    for (auto it = certificate.begin(); it != certificate.end(); ++it)
+      s << "  " << it.key() << ": " << it.value().dump() << "\n";
+    run.summary = s.str();
   } else {
-    const TuneConfig config = parse_tune_config(text, config_path);
     check_output_directory(out_dir);
     // parse_tune_config has already designed the starting controller once (it must be sound);
     // this is the same deterministic design.

@@ -64,11 +64,15 @@ std::string stage_log_name(std::size_t k) {
   return "checkpoint-stage" + std::to_string(k + 1) + ".jsonl";
 }
 
-std::string case_table(const tuning::TuningTarget& target, const tuning::TargetOutcome& o) {
+std::string case_table(const tuning::TuningTarget& target, const tuning::TargetOutcome& o,
+                       const std::string& start) {
   std::ostringstream out;
   const std::vector<std::string> names = target.case_names();
-  out << "case                          paper cost              tuned cost              "
-         "paper max|u|            tuned max|u|\n";
+  char head[256];
+  std::snprintf(head, sizeof head, "%-29s %-23s %-23s %-23s %s\n", "case",
+                (start + " cost").c_str(), "tuned cost", (start + " max|u|").c_str(),
+                "tuned max|u|");
+  out << head;
   for (std::size_t k = 0; k < names.size(); ++k) {
     char row[256];
     std::snprintf(row, sizeof row, "%-29s %-23s %-23s %-23s %s\n", names[k].c_str(),
@@ -82,9 +86,9 @@ std::string case_table(const tuning::TuningTarget& target, const tuning::TargetO
 
 ReportTable example_table(const tuning::TuningTarget& target,
                           const std::vector<tuning::TunableParameter>& parameters,
-                          const tuning::TargetOutcome& o) {
+                          const tuning::TargetOutcome& o, const std::string& start) {
   ReportTable table;
-  table.header = {"quantity", "paper", "tuned"};
+  table.header = {"quantity", start, "tuned"};
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     table.rows.push_back(
         {"parameter " + parameters[i].name, exact(o.initial_values[i]), exact(o.best_values[i])});
@@ -188,6 +192,154 @@ ExampleTuneConfig parse_example_tune_config(const std::string& text, const std::
   return config;
 }
 
+ExampleTuneRun tune_target_to_directory(const tuning::TuningTarget& target,
+                                        tuning::TargetTuning settings, const TargetTuneJob& job,
+                                        const std::string& out_dir, std::ostream& log,
+                                        const ExampleTuneOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec)
+    throw io::InputError(out_dir, "--out", "cannot create the directory: " + ec.message());
+  std::unique_ptr<tuning::ProgressLine> line;
+  if (options.progress)
+    line = std::make_unique<tuning::ProgressLine>(*options.progress, 0.2, "afc tune " + job.title);
+  for (std::size_t k = 0; k < settings.stages.size(); ++k) {
+    tuning::SearchOptions& stage = settings.stages[k];
+    stage.checkpoint.path = (fs::path(out_dir) / stage_log_name(k)).string();
+    // A run stopped in an earlier stage has no log for the later ones yet: those start fresh.
+    stage.checkpoint.resume = options.resume && (k == 0 || fs::exists(stage.checkpoint.path));
+    stage.checkpoint.source_sha256 = job.config_sha256;
+    stage.stop_requested = options.stop_requested;
+    stage.feasible_below = 0.5 * settings.weights.divergence_penalty;
+    if (line)
+      stage.on_progress = [&line](const tuning::SearchProgress& p) { line->update(p); };
+  }
+
+  ExampleTuneRun run;
+  try {
+    run.outcome = tuning::tune_target(target, settings);
+  } catch (const std::invalid_argument& e) {
+    // tune_target names the field ("tuning.optimiser: reason"); the config is the file at fault.
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    const bool named = colon != std::string::npos && what.find(' ') >= colon;
+    throw job.locations->locate(io::InputError(job.config_path,
+                                               named ? what.substr(0, colon) : "tuning",
+                                               named ? what.substr(colon + 2) : what));
+  }
+  const tuning::TargetOutcome& o = run.outcome;
+  for (const tuning::SearchResult& r : o.stages)
+    run.interrupted = run.interrupted || r.interrupted;
+
+  io::FrozenFile frozen = target.freeze(o.best_values);
+  const std::vector<tuning::TunableParameter> parameters = target.parameters();
+  nlohmann::json values = nlohmann::json::object(), start = nlohmann::json::object();
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    values[parameters[i].name] = o.best_values[i];
+    start[parameters[i].name] = o.initial_values[i];
+  }
+  nlohmann::json stages = nlohmann::json::array();
+  for (std::size_t k = 0; k < o.stages.size(); ++k) {
+    stages.push_back({{"algorithm", settings.stages[k].algorithm},
+                      {"seed", settings.stages[k].seed},
+                      {"evaluations", o.stages[k].evaluations},
+                      {"stop_reason", o.stages[k].stop_reason}});
+  }
+  frozen.provenance = job.provenance;
+  frozen.provenance.update(nlohmann::json{{"tool", "afc tune"},
+                                          {"config_sha256", job.config_sha256},
+                                          {"stages", stages},
+                                          {"interrupted", run.interrupted},
+                                          {"cost_weights", cost_to_json(settings.weights)},
+                                          {job.start_label + "_values", start},
+                                          {"tuned_values", values},
+                                          {"cases", target.case_names()},
+                                          {job.start_label + "_case_costs", o.initial.case_costs},
+                                          {"tuned_case_costs", o.best.case_costs},
+                                          {job.start_label + "_cost", o.initial.cost},
+                                          {"tuned_cost", o.best.cost},
+                                          {"seconds", o.seconds}});
+  frozen.scenario = job.scenario;
+
+  std::ostringstream summary;
+  summary << "afc tune: " << job.title << " (" << job.config_path << ")\n" << job.subtitle << "\n";
+  for (std::size_t k = 0; k < o.stages.size(); ++k) {
+    summary << "stage " << k + 1 << ": " << settings.stages[k].algorithm << ", "
+            << o.stages[k].evaluations << " evaluations, " << o.stages[k].stop_reason << "\n";
+  }
+  summary << "wall time: " << exact(o.seconds)
+          << " s; max |u| bound (case 0; every case has its own): "
+          << exact(settings.weights.max_abs_u) << "\n\n";
+  {
+    char head[160];
+    std::snprintf(head, sizeof head, "%-25s %-23s %s\n", "parameter", job.start_label.c_str(),
+                  "tuned");
+    summary << head;
+  }
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%-25s %-23s %s\n", parameters[i].name.c_str(),
+                  exact(o.initial_values[i]).c_str(), exact(o.best_values[i]).c_str());
+    summary << row;
+  }
+  summary << "\n"
+          << case_table(target, o, job.start_label) << "\naggregate cost: " << job.start_label
+          << " " << exact(o.initial.cost) << ", tuned " << exact(o.best.cost) << "\n";
+
+  std::ostringstream convergence;
+  convergence << "stage,evaluation,cost,best_cost";
+  for (const auto& p : parameters)
+    convergence << "," << p.name;
+  convergence << "\n";
+  for (std::size_t k = 0; k < o.stages.size(); ++k) {
+    for (const tuning::SearchRecord& r : o.stages[k].history) {
+      convergence << k + 1 << "," << r.evaluation << "," << exact(r.cost) << ","
+                  << exact(r.best_cost);
+      for (double v : r.values)
+        convergence << "," << exact(v);
+      convergence << "\n";
+    }
+  }
+  const tuning::TargetEvaluation paper_trace =
+      tuning::evaluate_target(target, settings, o.initial_values, true, /*record_trace=*/true);
+
+  const fs::path dir(out_dir);
+  run.params_path = (dir / "params.afc.json").string();
+  io::save_frozen_file(run.params_path, frozen);
+  io::write_file_atomically((dir / "trace.csv").string(), o.best.runs[0].trace.to_csv());
+  io::write_file_atomically((dir / ("trace_" + job.start_label + ".csv")).string(),
+                            paper_trace.runs[0].trace.to_csv());
+  io::write_file_atomically((dir / "convergence.csv").string(), convergence.str());
+  io::write_file_atomically((dir / "summary.txt").string(), summary.str());
+  log << summary.str();
+  if (options.plots || options.report) {
+    // The tuned run (case 0) against the paper's values on the same case.
+    RunFigures figures;
+    figures.title = job.title;
+    figures.trace_csv = (dir / "trace.csv").string();
+    figures.columns = o.best.runs[0].trace.columns;
+    figures.run_label = "tuned";
+    figures.comparison_csv = (dir / ("trace_" + job.start_label + ".csv")).string();
+    figures.comparison_columns = paper_trace.runs[0].trace.columns;
+    figures.comparison_label = job.start_label;
+    figures.convergence_csv = (dir / "convergence.csv").string();
+    add_frozen_bounds(frozen, figures);
+    const double case0_bound =
+        settings.case_max_abs_u.empty() ? settings.weights.max_abs_u : settings.case_max_abs_u[0];
+    figures.control_bounds.push_back(
+        {case0_bound, job.start_bound_is_paper ? "max|u| (paper's)" : "max|u| constraint"});
+    if (options.report) {
+      write_run_report(out_dir, "afc tune: " + job.title, figures,
+                       example_table(target, parameters, o, job.start_label), summary.str(), log);
+    } else {
+      for (const Figure& figure : draw_run_figures(figures, out_dir, {FigureFormat::kPng}))
+        log << "wrote " << figure.paths.front() << "\n";
+    }
+  }
+  return run;
+}
+
 ExampleTuneRun tune_example_to_directory(const std::string& config_path, const std::string& out_dir,
                                          std::ostream& log, const ExampleTuneOptions& options) {
   const std::string text = io::read_file(config_path);
@@ -215,144 +367,16 @@ ExampleTuneRun tune_example_to_directory(const std::string& config_path, const s
     settings.weights.max_abs_u = settings.case_max_abs_u.front();
   }
 
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec)
-    throw io::InputError(out_dir, "--out", "cannot create the directory: " + ec.message());
-  std::unique_ptr<tuning::ProgressLine> line;
-  if (options.progress)
-    line = std::make_unique<tuning::ProgressLine>(*options.progress, 0.2,
-                                                  "afc tune " + config.example);
-  for (std::size_t k = 0; k < settings.stages.size(); ++k) {
-    tuning::SearchOptions& stage = settings.stages[k];
-    stage.checkpoint.path = (fs::path(out_dir) / stage_log_name(k)).string();
-    // A run stopped in an earlier stage has no log for the later ones yet: those start fresh.
-    stage.checkpoint.resume = options.resume && (k == 0 || fs::exists(stage.checkpoint.path));
-    stage.checkpoint.source_sha256 = config.sha256;
-    stage.stop_requested = options.stop_requested;
-    stage.feasible_below = 0.5 * settings.weights.divergence_penalty;
-    if (line)
-      stage.on_progress = [&line](const tuning::SearchProgress& p) { line->update(p); };
-  }
-
-  ExampleTuneRun run;
-  try {
-    run.outcome = tuning::tune_target(*target, settings);
-  } catch (const std::invalid_argument& e) {
-    // tune_target names the field ("tuning.optimiser: reason"); the config is the file at fault.
-    const std::string what = e.what();
-    const auto colon = what.find(": ");
-    const bool named = colon != std::string::npos && what.find(' ') >= colon;
-    throw config.locations.locate(io::InputError(config_path,
-                                                 named ? what.substr(0, colon) : "tuning",
-                                                 named ? what.substr(colon + 2) : what));
-  }
-  const tuning::TargetOutcome& o = run.outcome;
-  for (const tuning::SearchResult& r : o.stages)
-    run.interrupted = run.interrupted || r.interrupted;
-
-  io::FrozenFile frozen = target->freeze(o.best_values);
-  const std::vector<tuning::TunableParameter> parameters = target->parameters();
-  nlohmann::json values = nlohmann::json::object(), start = nlohmann::json::object();
-  for (std::size_t i = 0; i < parameters.size(); ++i) {
-    values[parameters[i].name] = o.best_values[i];
-    start[parameters[i].name] = o.initial_values[i];
-  }
-  nlohmann::json stages = nlohmann::json::array();
-  for (std::size_t k = 0; k < o.stages.size(); ++k) {
-    stages.push_back({{"algorithm", settings.stages[k].algorithm},
-                      {"seed", settings.stages[k].seed},
-                      {"evaluations", o.stages[k].evaluations},
-                      {"stop_reason", o.stages[k].stop_reason}});
-  }
-  frozen.provenance = {{"tool", "afc tune"},
-                       {"example", config.example},
-                       {"paper", example.paper},
-                       {"config_sha256", config.sha256},
-                       {"stages", stages},
-                       {"interrupted", run.interrupted},
-                       {"cost_weights", cost_to_json(settings.weights)},
-                       {"paper_values", start},
-                       {"tuned_values", values},
-                       {"cases", target->case_names()},
-                       {"paper_case_costs", o.initial.case_costs},
-                       {"tuned_case_costs", o.best.case_costs},
-                       {"paper_cost", o.initial.cost},
-                       {"tuned_cost", o.best.cost},
-                       {"seconds", o.seconds}};
-  frozen.scenario = {{"example", config.example}, {"case", target->case_names().front()}};
-
-  std::ostringstream summary;
-  summary << "afc tune: " << config.example << " (" << config_path << ")\n"
-          << example.paper << "\n";
-  for (std::size_t k = 0; k < o.stages.size(); ++k) {
-    summary << "stage " << k + 1 << ": " << settings.stages[k].algorithm << ", "
-            << o.stages[k].evaluations << " evaluations, " << o.stages[k].stop_reason << "\n";
-  }
-  summary << "wall time: " << exact(o.seconds)
-          << " s; max |u| bound (case 0; every case has its own): "
-          << exact(settings.weights.max_abs_u) << "\n\n";
-  summary << "parameter                 paper                   tuned\n";
-  for (std::size_t i = 0; i < parameters.size(); ++i) {
-    char row[160];
-    std::snprintf(row, sizeof row, "%-25s %-23s %s\n", parameters[i].name.c_str(),
-                  exact(o.initial_values[i]).c_str(), exact(o.best_values[i]).c_str());
-    summary << row;
-  }
-  summary << "\n"
-          << case_table(*target, o) << "\naggregate cost: paper " << exact(o.initial.cost)
-          << ", tuned " << exact(o.best.cost) << "\n";
-
-  std::ostringstream convergence;
-  convergence << "stage,evaluation,cost,best_cost";
-  for (const auto& p : parameters)
-    convergence << "," << p.name;
-  convergence << "\n";
-  for (std::size_t k = 0; k < o.stages.size(); ++k) {
-    for (const tuning::SearchRecord& r : o.stages[k].history) {
-      convergence << k + 1 << "," << r.evaluation << "," << exact(r.cost) << ","
-                  << exact(r.best_cost);
-      for (double v : r.values)
-        convergence << "," << exact(v);
-      convergence << "\n";
-    }
-  }
-  const tuning::TargetEvaluation paper_trace =
-      tuning::evaluate_target(*target, settings, o.initial_values, true, /*record_trace=*/true);
-
-  const fs::path dir(out_dir);
-  run.params_path = (dir / "params.afc.json").string();
-  io::save_frozen_file(run.params_path, frozen);
-  io::write_file_atomically((dir / "trace.csv").string(), o.best.runs[0].trace.to_csv());
-  io::write_file_atomically((dir / "trace_paper.csv").string(), paper_trace.runs[0].trace.to_csv());
-  io::write_file_atomically((dir / "convergence.csv").string(), convergence.str());
-  io::write_file_atomically((dir / "summary.txt").string(), summary.str());
-  log << summary.str();
-  if (options.plots || options.report) {
-    // The tuned run (case 0) against the paper's values on the same case.
-    RunFigures figures;
-    figures.title = config.example;
-    figures.trace_csv = (dir / "trace.csv").string();
-    figures.columns = o.best.runs[0].trace.columns;
-    figures.run_label = "tuned";
-    figures.comparison_csv = (dir / "trace_paper.csv").string();
-    figures.comparison_columns = paper_trace.runs[0].trace.columns;
-    figures.comparison_label = "paper";
-    figures.convergence_csv = (dir / "convergence.csv").string();
-    add_frozen_bounds(frozen, figures);
-    const double case0_bound =
-        settings.case_max_abs_u.empty() ? settings.weights.max_abs_u : settings.case_max_abs_u[0];
-    figures.control_bounds.push_back(
-        {case0_bound, config.max_abs_u_from_paper ? "max|u| (paper's)" : "max|u| constraint"});
-    if (options.report) {
-      write_run_report(out_dir, "afc tune: " + config.example, figures,
-                       example_table(*target, parameters, o), summary.str(), log);
-    } else {
-      for (const Figure& figure : draw_run_figures(figures, out_dir, {FigureFormat::kPng}))
-        log << "wrote " << figure.paths.front() << "\n";
-    }
-  }
-  return run;
+  TargetTuneJob job;
+  job.title = config.example;
+  job.config_path = config_path;
+  job.config_sha256 = config.sha256;
+  job.locations = &config.locations;
+  job.subtitle = example.paper;
+  job.provenance = {{"example", config.example}, {"paper", example.paper}};
+  job.scenario = {{"example", config.example}, {"case", target->case_names().front()}};
+  job.start_bound_is_paper = config.max_abs_u_from_paper;
+  return tune_target_to_directory(*target, settings, job, out_dir, log, options);
 }
 
 }  // namespace afc::cli

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 
@@ -43,6 +44,30 @@ struct ExampleTuneRun {
   std::string params_path;
   bool interrupted = false;
 };
+
+/// What tune_target_to_directory writes besides the outcome: names, provenance, replay scenario.
+struct TargetTuneJob {
+  std::string title;     ///< e.g. the example's or the config's name
+  std::string subtitle;  ///< second line of the summary (the paper, or the scheme)
+  std::string config_path;
+  std::string config_sha256;
+  const YamlLocations* locations = nullptr;  ///< of the config (for errors tune_target reports)
+  /// What the starting values are called in the summary, the report and the provenance keys
+  /// (<label>_values, <label>_cost, <label>_case_costs) and DIR/trace_<label>.csv: "paper" for a
+  /// seed example, "start" for a config.
+  std::string start_label = "paper";
+  nlohmann::json provenance = nlohmann::json::object();  ///< extra provenance fields
+  nlohmann::json scenario = nlohmann::json::object();    ///< the frozen file's scenario
+  bool start_bound_is_paper = false;                     ///< label of the max |u| line
+};
+
+/// Runs tune_target on `target` and writes DIR/params.afc.json (target.freeze of the best values,
+/// the job's provenance and scenario), DIR/summary.txt, DIR/trace.csv (tuned, case 0),
+/// DIR/trace_<label>.csv (the start, case 0), DIR/convergence.csv and the figures or report.
+ExampleTuneRun tune_target_to_directory(const tuning::TuningTarget& target,
+                                        tuning::TargetTuning settings, const TargetTuneJob& job,
+                                        const std::string& out_dir, std::ostream& log,
+                                        const ExampleTuneOptions& options);
 
 /// Tunes and writes DIR/params.afc.json (with the paper-vs-tuned figures in its provenance),
 /// DIR/summary.txt, DIR/trace.csv (tuned, case 0), DIR/trace_paper.csv and DIR/convergence.csv,

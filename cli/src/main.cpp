@@ -20,6 +20,7 @@
 #include "list_command.hpp"
 #include "report_command.hpp"
 #include "reproduce_command.hpp"
+#include "scheme_config.hpp"
 #include "solve_command.hpp"
 
 namespace {
@@ -68,10 +69,35 @@ int run_example_tune(const std::string& config, const std::string& out, bool plo
   return 128 + signal;
 }
 
+// An afc-tune config of a scheme frozen as given (scheme_config.hpp): its target, one search.
+int run_scheme_tune(const afc::cli::TuneConfig& config, const std::string& out, bool plots,
+                    bool report, bool resume) {
+  afc::cli::ExampleTuneOptions options;
+  options.resume = resume;
+  options.plots = plots;
+  options.report = report;
+  options.stop_requested = &g_stop_requested;
+  if (::isatty(STDERR_FILENO))
+    options.progress = &std::cerr;
+  install_stop_handlers();
+  const afc::cli::ExampleTuneRun run =
+      afc::cli::tune_scheme_config_to_directory(config, out, std::cout, options);
+  const int signal = g_stop_signal.load();
+  if (signal == 0)
+    return afc::cli::kExitOk;
+  std::cout.flush();
+  std::cerr << "afc tune: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+            << "; wrote the best so far to " << run.params_path << "; continue with --resume\n";
+  return 128 + signal;
+}
+
 int run_tune(const std::string& config, const std::string& out, bool plots, bool report,
              bool resume) {
   if (afc::cli::is_example_tune_config(afc::io::read_file(config)))
     return run_example_tune(config, out, plots, report, resume);
+  if (const afc::cli::TuneConfig read = afc::cli::load_tune_config(config);
+      read.scheme != "gp_robust_fnn")
+    return run_scheme_tune(read, out, plots, report, resume);
   afc::cli::TuneOptions options;
   options.plots = plots;
   options.report = report;
@@ -328,24 +354,34 @@ int main(int argc, char** argv) {
       "parameters and the reproductions, on standard output. No input. Exit code 0.\n"
       "Example: afc list");
 
-  std::string design_config, design_out = "out";
+  std::string design_config, design_out = "out", design_scheme = "gp_robust_fnn";
   bool design_print_defaults = false;
   CLI::App* design = app.add_subcommand(
       "design",
       "Design and freeze a controller without tuning it.\n"
       "CONFIG is an afc-tune config: the controller is designed exactly as configured (kappa\n"
       "from the poles, P from Lambda^T P + P Lambda + Q = 0, the certificate); or a seed\n"
-      "example's tune file (afc-tune-example): the paper's values are frozen. Writes\n"
-      "OUT/params.afc.json and prints the design summary (kappa, the poles, Q, P, lambda_min(P)\n"
-      "and the relative residual). --print-defaults prints an afc-tune config with every field\n"
-      "at its default, each with a comment (a valid config to start from).\n"
+      "example's tune file (afc-tune-example): the paper's values are frozen; for the other\n"
+      "schemes (mimo_regularised_fuzzy, observer_it2_fnn, hybrid_petri_fnn, hinf_tracking)\n"
+      "the configured controller is frozen with its derived parts (Pc, Po, bt_p) computed.\n"
+      "Writes OUT/params.afc.json and prints the design summary (kappa, the poles, Q, P,\n"
+      "lambda_min(P) and the relative residual; the certificate for the other schemes).\n"
+      "--print-defaults prints an afc-tune config with every field, each with a comment (a\n"
+      "valid config to start from); --scheme NAME picks the scheme (the seed example's values).\n"
       "Exit code 0: designed; 1: failure; 2: bad input.\n"
       "Example: afc design examples/seed000_pendulum/tune.yaml --out out/design\n"
-      "         afc design --print-defaults > my_tune.yaml");
+      "         afc design --print-defaults > my_tune.yaml\n"
+      "         afc design --print-defaults --scheme hybrid_petri_fnn > my_tune.yaml");
   design->add_option("config", design_config, "afc-tune config or seed example tune file (YAML)");
   design->add_option("--out", design_out, "output directory (created if missing)");
   design->add_flag("--print-defaults", design_print_defaults,
                    "print a complete afc-tune config with every field at its default");
+  design
+      ->add_option("--scheme", design_scheme,
+                   "with --print-defaults: the scheme of the printed config (default "
+                   "gp_robust_fnn)")
+      ->check(CLI::IsMember({"gp_robust_fnn", "mimo_regularised_fuzzy", "observer_it2_fnn",
+                             "hybrid_petri_fnn", "hinf_tracking"}));
 
   try {
     app.parse(argc, argv);
@@ -370,7 +406,9 @@ int main(int argc, char** argv) {
       return run_export(export_params, export_format, export_out, export_name);
     if (*design) {
       if (design_print_defaults) {
-        std::cout << afc::cli::default_tune_config();
+        std::cout << (design_scheme == "gp_robust_fnn"
+                          ? afc::cli::default_tune_config()
+                          : afc::cli::default_scheme_config(design_scheme));
         return afc::cli::kExitOk;
       }
       if (design_config.empty()) {

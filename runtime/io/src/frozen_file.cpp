@@ -245,6 +245,14 @@ void run_validation(const std::string& source, Validate&& validate) {
   }
 }
 
+// A certificate the reader computes instead of reading it (read_controller_object): Q_c, Q_o of
+// observer_it2_fnn with the JSON and field they are reported under.
+struct ComputedCertificate {
+  Eigen::MatrixXd qc, qo;
+  nlohmann::json qc_json, qo_json;
+  std::string qc_field, qo_field;
+};
+
 // ---------------------------------------------------------------------------------------------
 // gp_robust_fnn (seed 000)
 
@@ -482,7 +490,8 @@ nlohmann::json certificate_json(const MimoRegularisedFuzzyCertificate& c) {
   return {{"lambda_min", c.lambda_min}, {"k0_min", c.k0_min}};
 }
 
-void parse_mimo_regularised_fuzzy(const JsonField& root, double sample_time, FrozenFile& out) {
+void parse_mimo_regularised_fuzzy(const JsonField& root, double sample_time, FrozenFile& out,
+                                  const ComputedCertificate* computed = nullptr) {
   const JsonField dims = root.at("dimensions");
   dims.require_only({"outputs", "inputs", "rules"});
   MimoRegularisedFuzzyParams p;
@@ -529,6 +538,13 @@ void parse_mimo_regularised_fuzzy(const JsonField& root, double sample_time, Fro
 
   // Certificate: recomputed, and the stated figures must agree.
   const MimoRegularisedFuzzyCertificate actual = certify(p);
+  if (computed) {
+    run_validation(root.file(),
+                   [&] { runtime::MimoRegularisedFuzzyController<double>::validate(p); });
+    out.controller = std::move(p);
+    out.certificate = actual;
+    return;
+  }
   const JsonField cert = root.at("certificate");
   cert.require_only({"lambda_min", "k0_min"});
   check_stated(cert.at("lambda_min"), actual.lambda_min, 0.0);
@@ -724,7 +740,8 @@ void verify_lyapunov(const JsonField& p_field, const JsonField& q_field, const E
   }
 }
 
-void parse_observer_it2_fnn(const JsonField& root, double sample_time, FrozenFile& out) {
+void parse_observer_it2_fnn(const JsonField& root, double sample_time, FrozenFile& out,
+                            const ComputedCertificate* computed = nullptr) {
   const JsonField dims = root.at("dimensions");
   dims.require_only({"subsystems", "order"});
   ObserverIt2FnnParams p;
@@ -796,6 +813,19 @@ void parse_observer_it2_fnn(const JsonField& root, double sample_time, FrozenFil
   }
 
   // Certificate: both Lyapunov equations recomputed from the stored gains, P's and Q's.
+  if (computed) {
+    // Pc and Po were solved by the caller for its Q's; the same checks apply to them.
+    const JsonField qc_field(computed->qc_json, root.file(), computed->qc_field);
+    const JsonField qo_field(computed->qo_json, root.file(), computed->qo_field);
+    verify_lyapunov(c.at("Pc"), qc_field, runtime::companion_matrix(p.kc), p.pc, computed->qc,
+                    "Ac^T Pc + Pc Ac + Qc = 0");
+    verify_lyapunov(c.at("Po"), qo_field, observer_matrix(p.ko), p.po, computed->qo,
+                    "Ao^T Po + Po Ao + Qo = 0");
+    run_validation(root.file(), [&] { runtime::ObserverIt2FnnController<double>::validate(p); });
+    out.certificate = certify(p, computed->qc, computed->qo);
+    out.controller = std::move(p);
+    return;
+  }
   const JsonField cert = root.at("certificate");
   cert.require_only({"Qc", "Qo", "pc_relative_residual", "po_relative_residual",
                      "pc_min_eigenvalue", "po_min_eigenvalue", "ac_max_real_part",
@@ -915,7 +945,8 @@ void check_in_band(const JsonField& f, const Eigen::MatrixXd& theta, const Proje
   }
 }
 
-void parse_hybrid_petri_fnn(const JsonField& root, double sample_time, FrozenFile& out) {
+void parse_hybrid_petri_fnn(const JsonField& root, double sample_time, FrozenFile& out,
+                            const ComputedCertificate* computed = nullptr) {
   const JsonField dims = root.at("dimensions");
   dims.require_only({"outputs", "order", "inputs", "rules"});
   HybridPetriFnnParams p;
@@ -1018,6 +1049,12 @@ void parse_hybrid_petri_fnn(const JsonField& root, double sample_time, FrozenFil
         "eigenvalues " +
         format_number(actual.observer_max_real_part) + ")");
   }
+  if (computed) {
+    run_validation(root.file(), [&] { runtime::HybridPetriFnnController<double>::validate(p); });
+    out.controller = std::move(p);
+    out.certificate = actual;
+    return;
+  }
   const JsonField cert = root.at("certificate");
   cert.require_only({"controller_max_real_part", "observer_max_real_part"});
   check_stated_abscissa(cert.at("controller_max_real_part"), runtime::companion_matrix(p.kc),
@@ -1109,7 +1146,8 @@ runtime::FuzzyNeuralPart read_fuzzy_neural(const JsonField& f) {
   return out;
 }
 
-void parse_hinf_tracking(const JsonField& root, double sample_time, FrozenFile& out) {
+void parse_hinf_tracking(const JsonField& root, double sample_time, FrozenFile& out,
+                         const ComputedCertificate* computed = nullptr) {
   const JsonField dims = root.at("dimensions");
   dims.require_only({"states", "delay_terms", "rules"});
   if (dims.at("states").integer() != 3)
@@ -1144,6 +1182,12 @@ void parse_hinf_tracking(const JsonField& root, double sample_time, FrozenFile& 
       !(p.a2 > 0.0 && p.a1 > 0.0 && p.a0 > 0.0 && p.a2 * p.a1 > p.a0)) {
     m.fail("s^3 + a2 s^2 + a1 s + a0 is not Hurwitz (largest real part of its roots " +
            format_number(actual.reference_model_max_real_part) + ")");
+  }
+  if (computed) {
+    run_validation(root.file(), [&] { runtime::HInfinityTrackingController::validate(p); });
+    out.controller = std::move(p);
+    out.certificate = actual;
+    return;
   }
   const JsonField cert = root.at("certificate");
   cert.require_only({"reference_model_max_real_part"});
@@ -1422,6 +1466,45 @@ runtime::Controller make_controller(const FrozenFile& file) {
     }
   }
   throw InputError("", "scheme", "unknown scheme '" + file.scheme + "'");
+}
+
+FrozenFile read_controller_object(const std::string& scheme, const JsonField& dimensions,
+                                  const JsonField& controller, double sample_time,
+                                  const LyapunovRightHandSides& observer_q) {
+  const std::size_t index = scheme_index(scheme);
+  if (index == std::size(kSchemeNames) || index == kGpRobustFnn) {
+    throw InputError(
+        controller.file(), controller.path(),
+        "read_controller_object reads the four schemes frozen as given, not '" + scheme + "'");
+  }
+  // The parsers read root.dimensions and root.controller: give them a root holding both, so that
+  // their messages name the fields as the caller's tree does.
+  nlohmann::json root_json = {{"dimensions", dimensions.json()}, {"controller", controller.json()}};
+  const JsonField root(root_json, controller.file());
+  ComputedCertificate computed;
+  computed.qc = observer_q.qc;
+  computed.qo = observer_q.qo;
+  computed.qc_json = io::to_json_rows(observer_q.qc);
+  computed.qo_json = io::to_json_rows(observer_q.qo);
+  computed.qc_field = observer_q.qc_field;
+  computed.qo_field = observer_q.qo_field;
+  FrozenFile out;
+  out.scheme = scheme;
+  switch (index) {
+    case kMimoRegularisedFuzzy:
+      parse_mimo_regularised_fuzzy(root, sample_time, out, &computed);
+      break;
+    case kObserverIt2Fnn:
+      parse_observer_it2_fnn(root, sample_time, out, &computed);
+      break;
+    case kHybridPetriFnn:
+      parse_hybrid_petri_fnn(root, sample_time, out, &computed);
+      break;
+    case kHInfinityTracking:
+      parse_hinf_tracking(root, sample_time, out, &computed);
+      break;
+  }
+  return out;
 }
 
 FrozenFile load_frozen_file(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "afc/io/input_error.hpp"
+#include "afc/io/json_field.hpp"
 #include "afc/runtime/controller.hpp"
 #include "afc/runtime/schemes/gp_robust_fnn.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
@@ -138,6 +139,24 @@ FrozenFile parse(const std::string& text, const std::string& source);
 FrozenFile load_frozen_file(const std::string& path);
 /// Validates `file` (by parsing what it would write) and writes it atomically.
 void save_frozen_file(const std::string& path, const FrozenFile& file);
+
+/// observer_it2_fnn's Q_c and Q_o for read_controller_object, with the fields that state them (for
+/// messages; e.g. "controller.lyapunov_q.controller").
+struct LyapunovRightHandSides {
+  Eigen::MatrixXd qc, qo;
+  std::string qc_field = "certificate.Qc", qo_field = "certificate.Qo";
+};
+
+/// Reads the "controller" object of a frozen file of `scheme` (mimo_regularised_fuzzy,
+/// observer_it2_fnn, hybrid_petri_fnn or hinf_tracking; gp_robust_fnn is designed, not read) with
+/// every check parse() makes on it, for the plant shape `dimensions` (the file's "dimensions"
+/// object). The certificate is computed (certify()) instead of read; for observer_it2_fnn, Pc and
+/// Po must solve the Lyapunov equations for `observer_q`. Messages name the fields as
+/// "controller.FIELD" in controller.file(). The afc-tune configs of these schemes use this, so a
+/// config's controller section and a frozen file's controller object share one layout.
+FrozenFile read_controller_object(const std::string& scheme, const JsonField& dimensions,
+                                  const JsonField& controller, double sample_time,
+                                  const LyapunovRightHandSides& observer_q = {});
 
 /// The registered scheme of `file` behind the type-erased facade (the scheme registry). Shapes:
 /// gp_robust_fnn {n, n + 1, 1}; mimo_regularised_fuzzy {2p, 3p, p}; observer_it2_fnn and

@@ -1,0 +1,210 @@
+// afc-tune configs of the four schemes frozen as given (cli/src/scheme_config.hpp): the printed
+// default config of each, read through the config route (derived Pc, Po, bt_p computed, initial
+// weights filled), gives exactly the seed example's C++ parameters and certificate; a short tune
+// writes a file that afc verify accepts and afc simulate replays to the tuned cost, bit for bit;
+// bad inputs name the field with its line and column.
+#include "scheme_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+#include "afc/examples/paper_parameters.hpp"
+#include "afc/io/atomic_file.hpp"
+#include "afc/io/frozen_file.hpp"
+#include "afc/io/input_error.hpp"
+#include "commands.hpp"
+#include "config.hpp"
+#include "design_command.hpp"
+#include "integration/test_support.hpp"
+
+namespace afc::cli {
+namespace {
+
+// The parts of a frozen file that define its controller (not provenance or scenario).
+nlohmann::json controller_part(const io::FrozenFile& file) {
+  nlohmann::json j = io::to_json(file);
+  return {{"scheme", j["scheme"]},
+          {"sample_time", j["sample_time"]},
+          {"dimensions", j["dimensions"]},
+          {"controller", j["controller"]},
+          {"certificate", j["certificate"]}};
+}
+
+// The seed example's parameters, frozen by the C++ route (what each example's target starts from).
+io::FrozenFile seed_file(const std::string& scheme) {
+  if (scheme == "mimo_regularised_fuzzy")
+    return io::freeze(examples::seed004_params(150.0));
+  if (scheme == "observer_it2_fnn")
+    return io::freeze(examples::seed001_example2_params(), Eigen::MatrixXd::Identity(2, 2),
+                      Eigen::MatrixXd::Identity(2, 2));
+  if (scheme == "hybrid_petri_fnn")
+    return io::freeze(examples::seed002_case1_params(0.3));
+  runtime::HInfinityTrackingParams p = examples::seed003_params(0.1, 1e-3);
+  p.fuzzy_neural = examples::seed003_fuzzy_neural(runtime::FuzzyNeuralLaw::kComposite);
+  return io::freeze(p);
+}
+
+const char* const kSchemes[] = {"mimo_regularised_fuzzy", "observer_it2_fnn", "hybrid_petri_fnn",
+                                "hinf_tracking"};
+
+// The default config with a shorter scenario (the tests' budget).
+std::string short_defaults(const std::string& scheme, const std::string& duration) {
+  return std::regex_replace(default_scheme_config(scheme), std::regex("duration: [0-9.]+"),
+                            "duration: " + duration);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_tune_config(text, "bad.yaml");
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos)
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(SchemeConfig, PrintedDefaultsReadBackAsTheSeedExamplesParameters) {
+  for (const char* scheme : kSchemes) {
+    const TuneConfig config = parse_tune_config(default_scheme_config(scheme), "defaults.yaml");
+    EXPECT_EQ(config.scheme, scheme);
+    EXPECT_EQ(controller_part(config.scheme_start), controller_part(seed_file(scheme))) << scheme;
+  }
+}
+
+TEST(SchemeConfig, ComputedLyapunovSolutionsSolveTheirEquations) {
+  // Pc, Po and bt_p are not in the config: the certificate checks of a loaded file recompute them
+  // (the file would not load otherwise), and bt_p = [1 0 1] P with Lambda^T P + P Lambda = -I.
+  const TuneConfig observer =
+      parse_tune_config(default_scheme_config("observer_it2_fnn"), "o.yaml");
+  const auto& cert = std::get<io::ObserverIt2FnnCertificate>(observer.scheme_start.certificate);
+  EXPECT_LT(cert.pc_relative_residual, 1e-12);
+  EXPECT_LT(cert.po_relative_residual, 1e-12);
+  EXPECT_EQ(cert.qc, Eigen::MatrixXd::Identity(2, 2));
+  const TuneConfig hinf = parse_tune_config(default_scheme_config("hinf_tracking"), "h.yaml");
+  const auto& p = std::get<runtime::HInfinityTrackingParams>(hinf.scheme_start.controller);
+  const Eigen::Matrix3d lambda = (Eigen::Matrix3d() << -15, -75, -125, 1, 0, 0, 0, 1, 0).finished();
+  // P from bt_p alone is not determined; check B^T P against the residual of the full P the
+  // printed defaults imply: solve once more and compare B^T of it.
+  const design::LyapunovResult lyap =
+      design::solve_continuous_lyapunov(lambda, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(lyap.ok());
+  EXPECT_LT((lambda.transpose() * lyap.x + lyap.x * lambda + Eigen::Matrix3d::Identity()).norm(),
+            1e-9);
+  EXPECT_EQ(p.bt_p, (Eigen::RowVector3d(1, 0, 1) * lyap.x).transpose().eval());
+}
+
+TEST(SchemeConfig, EverySchemesDesignReplays) {
+  const test::ScratchDir scratch("scheme-design");
+  for (const char* scheme : kSchemes) {
+    const auto path = scratch.path() / (std::string(scheme) + ".yaml");
+    test::write_text(path, short_defaults(scheme, "0.2"));
+    std::ostringstream log;
+    const DesignRun d = design_to_directory(path.string(), (scratch.path() / scheme).string(), log);
+    const Replay r = replay_frozen_file(d.params_path, false);
+    EXPECT_EQ(r.frozen.scheme, scheme);
+    EXPECT_GT(r.result.metrics.controller_samples, 0) << scheme;
+    EXPECT_TRUE(std::isfinite(r.cost)) << scheme;
+  }
+}
+
+TEST(SchemeConfig, ShortTuneVerifiesAndReplaysToTheTunedCost) {
+  const test::ScratchDir scratch("scheme-tune");
+  std::string text = short_defaults("hybrid_petri_fnn", "0.5");
+  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 6");
+  const auto config = scratch.path() / "tune.yaml";
+  test::write_text(config, text);
+  const auto out = scratch.path() / "out";
+  const test::CommandResult r =
+      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto params = out / "params.afc.json";
+  const test::CommandResult v = test::run_afc("verify '" + params.string() + "'", scratch);
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  const nlohmann::json frozen = nlohmann::json::parse(test::read_text(params));
+  const double tuned = frozen.at("provenance").at("tuned_cost").get<double>();
+  EXPECT_LE(tuned, frozen.at("provenance").at("start_cost").get<double>());
+  EXPECT_EQ(replay_frozen_file(params.string(), false).cost, tuned);
+  const test::CommandResult s = test::run_afc("simulate '" + params.string() + "'", scratch);
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  char printed[64];
+  std::snprintf(printed, sizeof printed, "%.17g", tuned);
+  EXPECT_NE(s.out.find(printed), std::string::npos) << s.out << "\nwanted " << printed;
+}
+
+TEST(SchemeConfig, PrintDefaultsTakesTheScheme) {
+  const test::ScratchDir scratch("scheme-print");
+  const test::CommandResult r =
+      test::run_afc("design --print-defaults --scheme observer_it2_fnn", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, default_scheme_config("observer_it2_fnn"));
+  const test::CommandResult bad = test::run_afc("design --print-defaults --scheme nope", scratch);
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
+TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
+  const std::string observer = default_scheme_config("observer_it2_fnn");
+  const std::string with_pc = replaced(observer, "  lyapunov_q: {controller: 1.0, observer: 1.0}\n",
+                                       "  lyapunov_q: {controller: 1.0, observer: 1.0}\n"
+                                       "  Pc: [[1.0, 0.0], [0.0, 1.0]]\n");
+  EXPECT_NE(error_of(with_pc).find("controller.Pc: is computed by afc from kc and "
+                                   "lyapunov_q.controller"),
+            std::string::npos)
+      << error_of(with_pc);
+  EXPECT_NE(error_of(with_pc).find("bad.yaml:"), std::string::npos);
+
+  const std::string mimo = default_scheme_config("mimo_regularised_fuzzy");
+  const std::string wrong_theta = replaced(mimo, "theta_f0: 0.0", "theta_f0: [0.0, 0.0, 0.0]");
+  EXPECT_NE(error_of(wrong_theta).find("controller.theta_f0: expected one number, one row of 2"),
+            std::string::npos)
+      << error_of(wrong_theta);
+  const std::string unknown = replaced(mimo, "  eta_0:", "  eta_00: 1.0\n  eta_0:");
+  EXPECT_NE(error_of(unknown).find("controller.eta_00"), std::string::npos) << error_of(unknown);
+
+  // hinf_tracking's fixed state layout on a two-state plant.
+  const std::string hinf = default_scheme_config("hinf_tracking");
+  const std::size_t plant = hinf.find("plant:\n"), scenario = hinf.find("# Two references");
+  const std::string on_pendulum =
+      hinf.substr(0, plant) +
+      "plant: {type: inverted_pendulum, cart_mass: 1.0, pole_mass: 0.1, half_length: 0.5}\n\n" +
+      hinf.substr(scenario);
+  EXPECT_NE(error_of(on_pendulum).find("plant: hinf_tracking controls x = [theta, theta', psi]"),
+            std::string::npos)
+      << error_of(on_pendulum);
+
+  const std::string ipopt = replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ipopt_fd");
+  EXPECT_NE(error_of(ipopt).find("tuning.algorithm: scheme mimo_regularised_fuzzy is tuned by "
+                                 "derivative-free NLopt searches only"),
+            std::string::npos)
+      << error_of(ipopt);
+  const std::string short_name =
+      replaced(mimo, "{name: controller.eta_f,", "{name: learning_rate,");
+  EXPECT_NE(error_of(short_name).find("tunes fields of the controller section by their path"),
+            std::string::npos)
+      << error_of(short_name);
+}
+
+TEST(SchemeConfig, ARefusedCandidateIsAnInvalidCandidateNotACrash) {
+  // lambda must stay > 0; a candidate at -1 is priced as invalid by the target.
+  const TuneConfig config =
+      parse_tune_config(short_defaults("mimo_regularised_fuzzy", "0.01"), "m.yaml");
+  const auto target = make_config_target(config);
+  std::vector<double> values = target->initial_values();
+  values[0] = -1.0;
+  EXPECT_THROW(target->run_case(values, 0, false), std::invalid_argument);
+  const tuning::TargetEvaluation e =
+      tuning::evaluate_target(*target, config_target_tuning(config), values, true);
+  EXPECT_FALSE(e.valid);
+  EXPECT_NE(e.failure.find("controller.lambda"), std::string::npos) << e.failure;
+}
+
+}  // namespace
+}  // namespace afc::cli
