@@ -244,10 +244,11 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
 }
 
 tuning::TunableParameter read_tunable(const JsonField& f) {
-  f.require_only({"name", "min", "max", "scale"});
+  f.require_only({"name", "min", "max", "scale", "paths"});
   tuning::TunableParameter p;
   p.name = f.at("name").string();
-  bool known = tuning::is_path_tunable(p.name);
+  // With `paths` the name is a label and the paths say what moves (checked by the caller).
+  bool known = tuning::is_path_tunable(p.name) || f.has("paths");
   for (const auto& n : tuning::tunable_names())
     known = known || n == p.name;
   if (!known) {
@@ -340,6 +341,7 @@ std::shared_ptr<const design::Plant> read_equation_plant(const JsonField& plant)
     if (plant.has("order"))
       plant.at("order").fail("give either order (one output) or relative_degrees");
     const JsonField degrees = plant.at("relative_degrees");
+    spec.relative_degrees.clear();  // the spec's default is {2}: these replace it
     for (std::size_t i = 0; i < degrees.size(); ++i) {
       const long r = degrees.element(i).integer();
       if (r < 1 || r > 64)
@@ -707,7 +709,37 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   for (std::size_t i = 0; i < params.size(); ++i) {
     const JsonField item = params.element(i);
     tuning::TunableParameter p = read_tunable(item);
-    if (!designed && !tuning::is_path_tunable(p.name)) {
+    if (auto paths = item.find("paths")) {
+      // One tunable written into several fields (e.g. lambda[0] and lambda[1] kept equal).
+      if (designed)
+        paths->fail("tied paths are for the schemes frozen as given, not gp_robust_fnn");
+      if (paths->size() == 0)
+        paths->fail("name at least one field");
+      std::vector<std::string> fields;
+      double start = 0.0;
+      for (std::size_t k = 0; k < paths->size(); ++k) {
+        const JsonField path_item = paths->element(k);
+        const std::string field = path_item.string();
+        if (!tuning::is_path_tunable(field))
+          path_item.fail("'" + field + "' is not a path into the controller section");
+        const nlohmann::json one = {{"name", field}};
+        double value = 0.0;
+        try {
+          value = configured_number(tree, field, JsonField(one, path, path_item.path()));
+        } catch (const io::InputError& e) {
+          path_item.fail(e.reason());  // the path's own place, not a made-up ".name"
+        }
+        if (k > 0 && value != start)
+          path_item.fail("tied fields must start at one value (" + fields.front() + " holds " +
+                         std::to_string(start) + ")");
+        start = value;
+        fields.push_back(field);
+      }
+      config.tied_paths[p.name] = fields;
+    } else if (!designed) {
+      config.tied_paths[p.name] = {p.name};
+    }
+    if (!designed && !item.has("paths") && !tuning::is_path_tunable(p.name)) {
       item.at("name").fail("scheme " + config.scheme +
                            " tunes fields of the controller section by their path (e.g. "
                            "controller.eta_f, controller.lambda[0]), not '" +
@@ -717,9 +749,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
       if (other.name == p.name)
         item.at("name").fail("'" + p.name + "' is listed twice");
     }
-    const double start = tuning::is_path_tunable(p.name)
-                             ? configured_number(tree, p.name, item)
-                             : tuning::tunable_value(problem.spec, p.name);
+    const double start =
+        !designed ? configured_number(tree, config.tied_paths.at(p.name).front(), item)
+        : tuning::is_path_tunable(p.name) ? configured_number(tree, p.name, item)
+                                          : tuning::tunable_value(problem.spec, p.name);
     if (!(start >= p.lower && start <= p.upper)) {
       item.fail("the controller's value of " + p.name + " lies outside [min, max]");
     }

@@ -2,9 +2,11 @@
 // scenario description that frozen files carry for replay.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "afc/design/plants/plant.hpp"
 #include "afc/design/sim/scenario.hpp"
@@ -26,6 +28,8 @@ struct TuneConfig {
   tuning::TuningProblem problem;
   io::FrozenFile scheme_start;
   nlohmann::json tree;  ///< the whole config as read (path tunables write into its controller)
+  /// Schemes frozen as given: the fields each tunable writes (its name, or its `paths`).
+  std::map<std::string, std::vector<std::string>> tied_paths;
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
   YamlLocations locations;       ///< where each field is written (for later errors about it)

@@ -257,14 +257,26 @@ io::FrozenFile read_scheme_controller(const JsonField& controller, const design:
     if (object.contains("fuzzy_neural") && object["fuzzy_neural"].is_object() &&
         object["fuzzy_neural"].value("enabled", false))
       rules = grid_rule_count(object["fuzzy_neural"]);
+    // At least 1, so that a missing or empty eps is reported as such by the reader.
     const std::size_t delay_terms =
-        object.contains("eps") && object["eps"].is_array() ? object["eps"].size() : 0;
+        object.contains("eps") && object["eps"].is_array() && !object["eps"].empty()
+            ? object["eps"].size()
+            : 1;
     dimensions = {{"states", 3}, {"delay_terms", delay_terms}, {"rules", rules}};
   } else {
     c.at("scheme").fail("not a scheme frozen as given: '" + scheme + "'");
   }
-  return io::read_controller_object(scheme, JsonField(dimensions, c.file(), "controller"),
-                                    JsonField(object, c.file(), "controller"), sample_time, q);
+  try {
+    return io::read_controller_object(scheme, JsonField(dimensions, c.file(), "dimensions"),
+                                      JsonField(object, c.file(), "controller"), sample_time, q);
+  } catch (const io::InputError& e) {
+    // The dimensions come from the plant: a size the scheme does not take is the plant's.
+    if (e.field().rfind("dimensions", 0) != 0)
+      throw;
+    throw io::InputError(
+        e.file(), "plant",
+        "its shape does not fit " + scheme + " (" + e.field() + ": " + e.reason() + ")");
+  }
 }
 
 namespace {
@@ -346,11 +358,13 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
         path_(config.path),
         tree_(config.tree),
         parameters_(config.problem.parameters) {
+    for (const auto& p : parameters_)
+      paths_.push_back(config.tied_paths.at(p.name));
     cases_.push_back({"config: plant and scenario", config.problem.plant, config.problem.scenario});
     for (const tuning::TuningCase& v : config.problem.variations)
       cases_.push_back({v.name, v.plant, v.scenario});
-    for (const auto& p : parameters_)
-      initial_.push_back(tree_.at(tunable_path_pointer(p.name)).get<double>());
+    for (const auto& fields : paths_)
+      initial_.push_back(tree_.at(tunable_path_pointer(fields.front())).get<double>());
   }
 
   std::string name() const override { return name_; }
@@ -395,7 +409,8 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
     for (std::size_t i = 0; i < values.size(); ++i) {
       if (!std::isfinite(values[i]))
         throw std::invalid_argument(parameters_[i].name + ": must be finite");
-      candidate[tunable_path_pointer(parameters_[i].name)] = values[i];
+      for (const std::string& field : paths_[i])
+        candidate[tunable_path_pointer(field)] = values[i];
     }
     try {
       return read_scheme_controller(JsonField(candidate.at("controller"), path_, "controller"),
@@ -408,6 +423,7 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
   std::string name_, scheme_, path_;
   nlohmann::json tree_;
   std::vector<tuning::TunableParameter> parameters_;
+  std::vector<std::vector<std::string>> paths_;  ///< the fields each parameter writes
   std::vector<double> initial_;
   std::vector<Case> cases_;
 };
@@ -462,6 +478,13 @@ ExampleTuneRun tune_scheme_config_to_directory(const TuneConfig& config, const s
 SchemeReplay replay_scheme_file(const io::FrozenFile& file, const std::string& source,
                                 bool record_trace) {
   const JsonField scenario(file.scenario, source, "scenario");
+  if (!file.scenario.is_object() || !file.scenario.contains("plant")) {
+    throw io::InputError(source, "scenario",
+                         "this " + file.scheme +
+                             " file names no seed example (scenario.example) and carries no plant "
+                             "and simulation to replay on (afc tune and afc design write them "
+                             "from an afc-tune config)");
+  }
   scenario.require_only({"plant", "simulation", "cost"});
   const auto plant = read_plant(scenario.at("plant"));
   check_plant_fits(file.scheme, *plant, scenario.at("plant"));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/plants/robots.hpp"
 #include "afc/examples/paper_parameters.hpp"
 #include "afc/io/frozen_file.hpp"
@@ -223,12 +224,14 @@ SchemeDefaults defaults_of(const std::string& scheme) {
       "  # The cost: ise_weight ISE + effort_weight mean u^2, plus penalties (docs/config.md).\n"
       "  cost: {ise_weight: 1.0, effort_weight: 0.0}\n";
   if (scheme == "mimo_regularised_fuzzy") {
-    d.seed = "seed 004 (examples::seed004_params(150), the seed004_two_link_robot target's start)";
+    d.seed =
+        "seed 004, examples::seed004_params(150)\n# (the start of the seed004_two_link_robot "
+        "target)";
     d.file = io::freeze(examples::seed004_params(150.0));
     d.plant = arm_equations(design::PlanarArmParams::seed004(), "seed 004");
     d.scenario =
         "scenario:\n"
-        "  duration: 2.0\n"
+        "  duration: 1.0\n"
         "  plant_step: 1.0e-4\n"
         "  initial_state: [0.5, 0.0, 0.25, 0.0]\n"
         "  references:\n"
@@ -237,13 +240,13 @@ SchemeDefaults defaults_of(const std::string& scheme) {
         "  transient: 1.0\n";
     d.tuning = "tuning:\n  algorithm: LN_BOBYQA\n  max_evaluations: 30\n" + cost +
                "  parameters:\n"
-               "    - {name: controller.lambda[0], min: 5.0, max: 60.0, scale: log}\n"
-               "    - {name: controller.lambda[1], min: 5.0, max: 60.0, scale: log}\n"
+               "    - {name: \"controller.lambda[0]\", min: 5.0, max: 60.0, scale: log}\n"
+               "    - {name: \"controller.lambda[1]\", min: 5.0, max: 60.0, scale: log}\n"
                "    - {name: controller.eta_f, min: 0.05, max: 5.0, scale: log}\n";
   } else if (scheme == "observer_it2_fnn") {
     d.seed =
-        "seed 001 Example 2 (examples::seed001_example2_params(), the seed001_two_link_robot "
-        "target's start)";
+        "seed 001 Example 2, examples::seed001_example2_params()\n"
+        "# (the start of the seed001_two_link_robot target)";
     d.file = io::freeze(examples::seed001_example2_params(), Eigen::MatrixXd::Identity(2, 2),
                         Eigen::MatrixXd::Identity(2, 2));
     d.plant = arm_equations(design::PlanarArmParams::seed001(), "seed 001 Example 2");
@@ -267,8 +270,8 @@ SchemeDefaults defaults_of(const std::string& scheme) {
                "    - {name: controller.gamma_g, min: 1.0, max: 100.0, scale: log}\n";
   } else if (scheme == "hybrid_petri_fnn") {
     d.seed =
-        "seed 002 case 1 (examples::seed002_case1_params(0.3), the seed002_pendulum target's "
-        "start)";
+        "seed 002 case 1, examples::seed002_case1_params(0.3)\n"
+        "# (the start of the seed002_pendulum target)";
     d.file = io::freeze(examples::seed002_case1_params(0.3));
     const design::InvertedPendulumParams p;
     d.plant =
@@ -293,11 +296,11 @@ SchemeDefaults defaults_of(const std::string& scheme) {
     d.tuning = "tuning:\n  algorithm: LN_BOBYQA\n  max_evaluations: 30\n" + cost +
                "  parameters:\n"
                "    - {name: controller.alpha, min: 0.0, max: 1.0}\n"
-               "    - {name: controller.rho[0], min: 0.5, max: 100.0, scale: log}\n";
+               "    - {name: \"controller.rho[0]\", min: 0.5, max: 100.0, scale: log}\n";
   } else if (scheme == "hinf_tracking") {
     d.seed =
-        "seed 003 (examples::seed003_params(0.1, 1e-3) with seed003_fuzzy_neural(composite), "
-        "the seed003_gyroscope target's start)";
+        "seed 003, examples::seed003_params(0.1, 1e-3) with\n"
+        "# seed003_fuzzy_neural(composite) (the start of the seed003_gyroscope target)";
     runtime::HInfinityTrackingParams p = examples::seed003_params(0.1, 1e-3);
     p.fuzzy_neural = examples::seed003_fuzzy_neural(runtime::FuzzyNeuralLaw::kComposite);
     d.file = io::freeze(p);
@@ -335,7 +338,10 @@ SchemeDefaults defaults_of(const std::string& scheme) {
         "  references:\n"
         "    - {shape: constant, offset: 125.0}\n"
         "    - {shape: constant, offset: 0.0}\n"
-        "  disturbance: {shape: sine, amplitude: 2.0, angular_frequency: 1.0}\n"
+        "  # w = 2 sin t on theta'' (seed 003), none on psi'.\n"
+        "  disturbances:\n"
+        "    - {shape: sine, amplitude: 2.0, angular_frequency: 1.0}\n"
+        "    - {shape: constant, offset: 0.0}\n"
         "  transient: 0.5\n";
     d.tuning = "tuning:\n  algorithm: LN_BOBYQA\n  max_evaluations: 20\n" +
                std::string(
@@ -358,10 +364,11 @@ std::string default_scheme_config(const std::string& scheme) {
   y << "# afc-tune config for scheme " << scheme << " (afc design --print-defaults --scheme "
     << scheme
     << ";\n"
-       "# docs/config.md). The controller holds the parameters of "
+       "# docs/config.md). The controller holds the parameters of\n"
+       "# "
     << d.seed
-    << ";\n"
-       "# its keys are those of a frozen file's controller object, less what afc computes.\n"
+    << ".\n"
+       "# Its keys are those of a frozen file's controller object, less what afc computes.\n"
        "format: afc-tune\n"
        "version: 1\n"
        "name: "

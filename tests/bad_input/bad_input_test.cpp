@@ -231,6 +231,8 @@ TEST(CatalogueTest, BaseInputsAreAccepted) {
     const char* input;
   } kRuns[] = {
       {"tune {input} --out {out}", "tune.yaml"},
+      {"design {input} --out {out}", "mimo_regularised_fuzzy_tune.yaml"},
+      {"design {input} --out {out}", "observer_it2_fnn_tune.yaml"},
       {"verify {input}", "gp_robust_fnn.afc.json"},
       {"verify {input}", "hybrid_petri_fnn.afc.json"},
       {"verify {input}", "observer_it2_fnn.afc.json"},

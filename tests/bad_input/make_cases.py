@@ -99,6 +99,12 @@ for scheme, doc in FROZEN.items():
         sys.exit("make_cases.py: the canonical text of base/%s.afc.json does not reproduce its "
                  "checksum (nlohmann's canonical form changed?)" % scheme)
 
+# afc design --print-defaults --scheme NAME for two of the schemes frozen as given.
+SCHEME_TUNE = {}
+for scheme in ("mimo_regularised_fuzzy", "observer_it2_fnn"):
+    with open(os.path.join(BASE, scheme + "_tune.yaml"), encoding="utf-8") as f:
+        SCHEME_TUNE[scheme] = f.read()
+
 with open(os.path.join(BASE, "reproduce.yaml"), encoding="utf-8") as f:
     REPRODUCE = f.read()
 with open(os.path.join(BASE, "care.json"), encoding="utf-8") as f:
@@ -234,7 +240,8 @@ tune("tune_future_version", "format and version", "version: 1", "version: 2",
      "a config from a newer afc",
      where="version: 2")
 tune("tune_unknown_scheme", "unknown scheme", "scheme: gp_robust_fnn", "scheme: gp_robust_fnx",
-     "controller.scheme: unknown scheme 'gp_robust_fnx' (known: gp_robust_fnn)",
+     "controller.scheme: unknown scheme 'gp_robust_fnx' (known: gp_robust_fnn, "
+     "mimo_regularised_fuzzy, observer_it2_fnn, hybrid_petri_fnn, hinf_tracking)",
      "a misspelt scheme name",
      where="scheme: gp_robust_fnx")
 tune("tune_unknown_key", "unknown or missing key", "\ntuning:\n", "\ntunning: {}\ntuning:\n",
@@ -360,6 +367,44 @@ tune("tune_unknown_algorithm", "range", "algorithm: LN_BOBYQA", "algorithm: LD_L
      "tuning.algorithm: 'LD_LBFGS' is not a derivative-free NLopt algorithm",
      "a gradient-based optimiser (the cost has no gradient)",
      where="algorithm: LD_LBFGS")
+
+# --- afc tune configs of the schemes frozen as given (base/<scheme>_tune.yaml) ----------------
+
+
+def scheme_tune(name, category, scheme, find, replace, message, description, **kw):
+    add(name, category, name + ".yaml", edit_text(SCHEME_TUNE[scheme], find, replace),
+        "tune {input} --out {out}", message, description, **kw)
+
+
+scheme_tune("scheme_tune_pc_given", "computed field", "observer_it2_fnn",
+            "  lyapunov_q: {controller: 1.0, observer: 1.0}\n",
+            "  lyapunov_q: {controller: 1.0, observer: 1.0}\n  Pc: [[1.0, 0.0], [0.0, 1.0]]\n",
+            "controller.Pc: is computed by afc from kc and lyapunov_q.controller",
+            "observer_it2_fnn's Pc written in the config: afc solves it from kc and Q_c",
+            where="Pc: [[1.0")
+scheme_tune("scheme_tune_theta_wrong_size", "dimension", "mimo_regularised_fuzzy",
+            "theta_f0: 0.0", "theta_f0: [0.0, 0.0, 0.0]",
+            "controller.theta_f0: expected one number, one row of 2 numbers (every rule's row) "
+            "or 81 rows of 2",
+            "an initial weight row of 3 for a plant with 2 outputs",
+            where="theta_f0: [0.0")
+scheme_tune("scheme_tune_plant_mismatch", "plant and scheme", "mimo_regularised_fuzzy",
+            "scheme: mimo_regularised_fuzzy", "scheme: hinf_tracking",
+            "plant: hinf_tracking controls x = [theta, theta', psi] with one input; this plant "
+            "has 4 states and 2 inputs",
+            "hinf_tracking's fixed state layout on the two-link arm",
+            where="plant:")
+scheme_tune("scheme_tune_unknown_key", "unknown or missing key", "mimo_regularised_fuzzy",
+            "  eta_0:", "  eta_00: 0.2\n  eta_0:",
+            "controller.eta_00: unknown key",
+            "a misspelt key of the frozen file's controller object",
+            where="eta_00:")
+scheme_tune("scheme_tune_gradient_algorithm", "range", "mimo_regularised_fuzzy",
+            "algorithm: LN_BOBYQA", "algorithm: ipopt_fd",
+            "tuning.algorithm: scheme mimo_regularised_fuzzy is tuned by derivative-free NLopt "
+            "searches only",
+            "a back end tune_target does not run",
+            where="algorithm: ipopt_fd")
 
 # --- Frozen files (base/*.afc.json) for afc verify / simulate / export -------------------------
 
@@ -573,9 +618,9 @@ frozen("simulate_corrupted", "checksum", GP,
        "a corrupted file is not replayed (and no trace is written)", seal=False,
        command="simulate {input} --trace {out}")
 frozen("simulate_other_scheme", "unknown scheme", OB, lambda d: None,
-       "scheme: this observer_it2_fnn file names no seed example (scenario.example), and afc "
-       "simulate reads a plant and scenario block for gp_robust_fnn files only",
-       "a valid observer_it2_fnn file given to simulate",
+       "scenario: this observer_it2_fnn file names no seed example (scenario.example) and "
+       "carries no plant and simulation to replay on",
+       "a valid observer_it2_fnn file without a scenario given to simulate",
        command="simulate {input} --trace {out}")
 frozen("simulate_bad_scenario", "range", GP,
        setter("scenario", "simulation", "duration", Num("-1.0")),

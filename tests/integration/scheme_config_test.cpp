@@ -206,5 +206,25 @@ TEST(SchemeConfig, ARefusedCandidateIsAnInvalidCandidateNotACrash) {
   EXPECT_NE(e.failure.find("controller.lambda"), std::string::npos) << e.failure;
 }
 
+TEST(SchemeConfig, OneTunableMayDriveSeveralFields) {
+  std::string text = short_defaults("mimo_regularised_fuzzy", "0.01");
+  text = replaced(text,
+                  "    - {name: controller.lambda[0], min: 5.0, max: 60.0, scale: log}\n"
+                  "    - {name: controller.lambda[1], min: 5.0, max: 60.0, scale: log}\n",
+                  "    - {name: lambda, paths: [\"controller.lambda[0]\", "
+                  "\"controller.lambda[1]\"], min: 5.0, max: 60.0, scale: log}\n");
+  const TuneConfig config = parse_tune_config(text, "tied.yaml");
+  const auto target = make_config_target(config);
+  ASSERT_EQ(target->parameters().size(), 2u);
+  EXPECT_EQ(target->initial_values()[0], 25.0);
+  const io::FrozenFile f = target->freeze({30.0, target->initial_values()[1]});
+  const auto& p = std::get<runtime::MimoRegularisedFuzzyParams>(f.controller);
+  EXPECT_EQ(p.lambda, Eigen::Vector2d(30.0, 30.0));
+  // Tied fields must start equal.
+  const std::string unequal = replaced(text, "lambda: [25.0,25.0]", "lambda: [25.0,20.0]");
+  EXPECT_NE(error_of(unequal).find("tied fields must start at one value"), std::string::npos)
+      << error_of(unequal);
+}
+
 }  // namespace
 }  // namespace afc::cli
