@@ -209,8 +209,8 @@ TEST(SchemeConfig, ARefusedCandidateIsAnInvalidCandidateNotACrash) {
 TEST(SchemeConfig, OneTunableMayDriveSeveralFields) {
   std::string text = short_defaults("mimo_regularised_fuzzy", "0.01");
   text = replaced(text,
-                  "    - {name: controller.lambda[0], min: 5.0, max: 60.0, scale: log}\n"
-                  "    - {name: controller.lambda[1], min: 5.0, max: 60.0, scale: log}\n",
+                  "    - {name: \"controller.lambda[0]\", min: 5.0, max: 60.0, scale: log}\n"
+                  "    - {name: \"controller.lambda[1]\", min: 5.0, max: 60.0, scale: log}\n",
                   "    - {name: lambda, paths: [\"controller.lambda[0]\", "
                   "\"controller.lambda[1]\"], min: 5.0, max: 60.0, scale: log}\n");
   const TuneConfig config = parse_tune_config(text, "tied.yaml");

@@ -1,0 +1,90 @@
+# afc-tune config for scheme observer_it2_fnn (afc design --print-defaults --scheme observer_it2_fnn;
+# docs/config.md). The controller holds the parameters of
+# seed 001 Example 2, examples::seed001_example2_params()
+# (the start of the seed001_two_link_robot target).
+# Its keys are those of a frozen file's controller object, less what afc computes.
+format: afc-tune
+version: 1
+name: observer_it2_fnn_defaults
+
+# The two-link arm of seed 001 Example 2 (design::PlanarArm; M(q) q'' + C(q, q') q' = tau) as
+# equations: q'' = -M^-1 C q' + M^-1 tau, x = [q1, q1', q2, q2'].
+plant:
+  type: equations
+  relative_degrees: [2, 2]
+  inputs: 2
+  states: [q1, q1d, q2, q2d]
+  constants: {a1: 3.34, a2: 0.97, a3: 1.0392304845413265, a4: 0.5999999999999999}
+  f:
+    - "-(a2*(-(a3*sin(q2) - a4*cos(q2))*q2d*q1d - (a3*sin(q2) - a4*cos(q2))*(q1d + q2d)*q2d) - (a2 + a3*cos(q2) + a4*sin(q2))*((a3*sin(q2) - a4*cos(q2))*q1d^2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"
+    - "-(-(a2 + a3*cos(q2) + a4*sin(q2))*(-(a3*sin(q2) - a4*cos(q2))*q2d*q1d - (a3*sin(q2) - a4*cos(q2))*(q1d + q2d)*q2d) + (a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*((a3*sin(q2) - a4*cos(q2))*q1d^2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"
+  g:
+    - ["a2 / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)", "-(a2 + a3*cos(q2) + a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"]
+    - ["-(a2 + a3*cos(q2) + a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)", "(a1 + 2*a3*cos(q2) + 2*a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"]
+
+# The closed-loop simulation every candidate is priced on (docs/config.md).
+scenario:
+  duration: 2.0
+  plant_step: 1.0e-3
+  initial_state: [0.0, 0.0, 0.0, 0.0]
+  references:
+    - {shape: sine, amplitude: 1.0, angular_frequency: 1.0}
+    - {shape: sine, amplitude: 1.0, angular_frequency: 1.0}
+  transient: 1.0
+
+controller:
+  # The scheme (required).
+  scheme: observer_it2_fnn
+  # Controller period [s], a multiple of scenario.plant_step (required).
+  sample_time: 0.001
+  # Q_c and Q_o of A_c^T P_c + P_c A_c + Q_c = 0 and A_o^T P_o + P_o A_o + Q_o = 0: a
+  # number q (q I) or an n x n matrix each. afc solves Pc and Po from kc, ko and these
+  # (writing Pc or Po here is an error); the certificate records Q_c and Q_o.
+  lyapunov_q: {controller: 1.0, observer: 1.0}
+  Pc: [[1.0, 0.0], [0.0, 1.0]]
+  # Largest value of the bound estimates (>= 0).
+  bound_cap: 10.0
+  # One per subsystem: the ST2FNNs of f and g (pair sets {centre_p, centre_q, narrow,
+  # wide}, inputs indexing z = [x_hat (p n), u_prev (p)], theta = [w_r, w_l, q_r, q_l] or
+  # one number w for w everywhere with q = 1/2); g_sets [] with known_g when g is known.
+  channels: [{"f_inputs":[0,1,2,3,5],"f_sets":[{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-20.0,0.0,20.0],"centre_q":[],"narrow":[8.49,8.49,8.49],"wide":[8.49,8.49,8.49]}],"g_inputs":[0,1,2,3],"g_sets":[{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]}],"known_g":1.0,"theta_f0":0.0,"theta_g0":0.795799},{"f_inputs":[0,1,2,3,4],"f_sets":[{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-20.0,0.0,20.0],"centre_q":[],"narrow":[8.49,8.49,8.49],"wide":[8.49,8.49,8.49]}],"g_inputs":[0,1,2,3],"g_sets":[{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]},{"centre_p":[-1.0,0.0,1.0],"centre_q":[-1.0,0.0,1.0],"narrow":[0.4,0.4,0.4],"wide":[0.8,0.8,0.8]}],"known_g":1.0,"theta_f0":0.0,"theta_g0":4.44537}]
+  # literal, exact or robust.
+  compensator: "robust"
+  # observer_it2_fnn: the compensator's small constant (> 0); hinf_tracking: the
+  # delay-term constants eps_j, one per delay term (> 0).
+  eps: 0.001
+  # oracle (x - x_hat) or output_only.
+  error_signal: "oracle"
+  # Learning rate of the disturbance bound (>= 0).
+  gamma_d: 0.1
+  # Learning rate of f's error bound (>= 0).
+  gamma_ef: 0.1
+  # Learning rate of g's error bound (>= 0).
+  gamma_eg: 0.1
+  # Learning rate of the f estimate (>= 0).
+  gamma_f: 10.0
+  # Learning rate of the g estimate (>= 0).
+  gamma_g: 10.0
+  # Controller gains (companion, last row -kc^T; Hurwitz).
+  kc: [169.0,26.0]
+  # Observer gains (A - ko C^T: first column -ko; Hurwitz).
+  ko: [80.0,1600.0]
+  # 0: sgn(s); > 0: tanh(s / smoothing).
+  smoothing: 0.0
+  # Projection box [-W, W] of the f weights (> 0).
+  weight_f_limit: 100.0
+  # Upper end of the g weights' box (>= weight_g_min).
+  weight_g_max: 8.0
+  # Lower end of the g weights' box (> 0: g_hat > 0).
+  weight_g_min: 0.3
+
+# The search: one derivative-free NLopt stage over path tunables of the controller
+# section (any numeric field, e.g. controller.lambda[0]).
+tuning:
+  algorithm: LN_BOBYQA
+  max_evaluations: 30
+  # The cost: ise_weight ISE + effort_weight mean u^2, plus penalties (docs/config.md).
+  cost: {ise_weight: 1.0, effort_weight: 0.0}
+  parameters:
+    - {name: controller.gamma_f, min: 1.0, max: 100.0, scale: log}
+    - {name: controller.gamma_g, min: 1.0, max: 100.0, scale: log}
