@@ -227,8 +227,10 @@ int main(int argc, char** argv) {
       "OUT/checkpoint.jsonl. SIGINT or SIGTERM stops the search after the evaluation in progress,\n"
       "writes the best so far and exits with 130 or 143.\n"
       "CONFIG is an afc-tune config (docs/config.md; `afc design --print-defaults` prints\n"
-      "one with every field) or a seed example's tune file (format afc-tune-example,\n"
-      "examples/*/tune.yaml).\n"
+      "one with every field, `--scheme NAME` one for any of the five schemes) or a seed\n"
+      "example's tune file (format afc-tune-example, examples/*/tune.yaml). Configs of the\n"
+      "schemes other than gp_robust_fnn, and tune files, log each stage in\n"
+      "OUT/checkpoint-stageK.jsonl and write OUT/trace_start.csv (trace_paper.csv) as well.\n"
       "Exit code 0: tuned; 1: failure; 2: bad input (error: FILE:LINE:COLUMN: FIELD: reason).\n"
       "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
   tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();
@@ -250,9 +252,10 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand(
       "simulate",
       "Replay a frozen controller on the scenario it was tuned on and print its metrics.\n"
-      "PARAMS is a frozen file written by afc tune or afc design: a gp_robust_fnn file replays on\n"
-      "the plant and scenario it carries; a seed example's file (any scheme) on its example's\n"
-      "case 0 with the values it records, after checking they give exactly the file's controller.\n"
+      "PARAMS is a frozen file written by afc tune or afc design: a file tuned or designed from\n"
+      "an afc-tune config (any scheme) replays on the plant and scenario it carries; a seed\n"
+      "example's file (any scheme) on its example's case 0 with the values it records, after\n"
+      "checking they give exactly the file's controller.\n"
       "Exit code 0: the replay finished; 1: it diverged; 2: bad input.\n"
       "Example: afc simulate out/params.afc.json --trace replay.csv");
   simulate->add_option("params", params, "frozen parameter file (*.afc.json)")->required();
