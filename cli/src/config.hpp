@@ -13,6 +13,7 @@
 #include "afc/io/frozen_file.hpp"
 #include "afc/io/json_field.hpp"
 #include "afc/tuning/gp_robust_fnn_tuning.hpp"
+#include "plant_config.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -32,7 +33,9 @@ struct TuneConfig {
   std::map<std::string, std::vector<std::string>> tied_paths;
   nlohmann::json plant_json;     ///< normalised plant section (for the frozen file)
   nlohmann::json scenario_json;  ///< normalised scenario section (for the frozen file)
-  YamlLocations locations;       ///< where each field is written (for later errors about it)
+  /// problem.variations as [{name, plant, simulation}], normalised (for the frozen file)
+  nlohmann::json cases_json = nlohmann::json::array();
+  YamlLocations locations;  ///< where each field is written (for later errors about it)
 };
 
 /// Reads and validates the whole config; every error is io::InputError(path, field, reason) with
@@ -41,9 +44,7 @@ TuneConfig load_tune_config(const std::string& path);
 /// The same from the config's text (`path` names it in messages); the fuzz target's entry.
 TuneConfig parse_tune_config(const std::string& text, const std::string& path);
 
-/// Plant and scenario sections, shared by configs and frozen files.
-std::shared_ptr<const design::Plant> read_plant(const io::JsonField& plant);
-nlohmann::json plant_to_json(const io::JsonField& plant);
+/// Plant (plant_config.hpp) and scenario sections, shared by configs and frozen files.
 design::Scenario read_scenario(const io::JsonField& scenario);
 nlohmann::json scenario_to_json(const design::Scenario& scenario);
 /// "controller.memberships.inputs[0].width" -> /controller/memberships/inputs/0/width. Throws

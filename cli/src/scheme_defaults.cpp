@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "afc/design/plants/inverted_pendulum.hpp"
-#include "afc/design/plants/robots.hpp"
 #include "afc/examples/paper_parameters.hpp"
 #include "afc/io/frozen_file.hpp"
 #include "scheme_config.hpp"
@@ -168,47 +167,6 @@ nlohmann::json config_controller(const io::FrozenFile& file) {
   return c;
 }
 
-// The two-link arm of seeds 001 and 004 (design::PlanarArm) written as equations: q'' = -M^-1 C q'
-// + M^-1 tau with the constants a1..a4 of `p`.
-std::string arm_equations(const design::PlanarArmParams& p, const char* which) {
-  const double a1 = p.i1 + p.m1 * p.lc1 * p.lc1 + p.ie + p.me * p.lce * p.lce + p.me * p.l1 * p.l1;
-  const double a2 = p.ie + p.me * p.lce * p.lce;
-  const double a3 = p.me * p.l1 * p.lce * std::cos(p.delta_e);
-  const double a4 = p.me * p.l1 * p.lce * std::sin(p.delta_e);
-  const std::string m11 = "(a1 + 2*a3*cos(q2) + 2*a4*sin(q2))";
-  const std::string m12 = "(a2 + a3*cos(q2) + a4*sin(q2))";
-  const std::string det = "(" + m11 + "*a2 - " + m12 + "^2)";
-  const std::string h = "(a3*sin(q2) - a4*cos(q2))";
-  const std::string c1 = "(-" + h + "*q2d*q1d - " + h + "*(q1d + q2d)*q2d)";
-  const std::string c2 = "(" + h + "*q1d^2)";
-  std::ostringstream y;
-  y << "# The two-link arm of " << which
-    << " (design::PlanarArm; M(q) q'' + C(q, q') q' = tau) as\n"
-       "# equations: q'' = -M^-1 C q' + M^-1 tau, x = [q1, q1', q2, q2'].\n"
-       "plant:\n"
-       "  type: equations\n"
-       "  relative_degrees: [2, 2]\n"
-       "  inputs: 2\n"
-       "  states: [q1, q1d, q2, q2d]\n"
-       "  constants: {a1: "
-    << exact(a1) << ", a2: " << exact(a2) << ", a3: " << exact(a3) << ", a4: " << exact(a4)
-    << "}\n"
-       "  f:\n"
-       "    - \"-(a2*"
-    << c1 << " - " << m12 << "*" << c2 << ") / " << det
-    << "\"\n"
-       "    - \"-(-"
-    << m12 << "*" << c1 << " + " << m11 << "*" << c2 << ") / " << det
-    << "\"\n"
-       "  g:\n"
-       "    - [\"a2 / "
-    << det << "\", \"-" << m12 << " / " << det
-    << "\"]\n"
-       "    - [\"-"
-    << m12 << " / " << det << "\", \"" << m11 << " / " << det << "\"]\n";
-  return y.str();
-}
-
 struct SchemeDefaults {
   std::string seed;      ///< which seed example's parameters
   std::string plant;     ///< the plant section (with its comments)
@@ -228,7 +186,11 @@ SchemeDefaults defaults_of(const std::string& scheme) {
         "seed 004, examples::seed004_params(150)\n# (the start of the seed004_two_link_robot "
         "target)";
     d.file = io::freeze(examples::seed004_params(150.0));
-    d.plant = arm_equations(design::PlanarArmParams::seed004(), "seed 004");
+    d.plant =
+        "# Seed 004's two-link arm (built in; preset seed004, x = [q1, q1', q2, q2']).\n"
+        "plant:\n"
+        "  type: planar_arm\n"
+        "  preset: seed004\n";
     d.scenario =
         "scenario:\n"
         "  duration: 1.0\n"
@@ -249,7 +211,11 @@ SchemeDefaults defaults_of(const std::string& scheme) {
         "# (the start of the seed001_two_link_robot target)";
     d.file = io::freeze(examples::seed001_example2_params(), Eigen::MatrixXd::Identity(2, 2),
                         Eigen::MatrixXd::Identity(2, 2));
-    d.plant = arm_equations(design::PlanarArmParams::seed001(), "seed 001 Example 2");
+    d.plant =
+        "# Seed 001 Example 2's two-link arm (built in; preset seed001: l_ce = 0.6).\n"
+        "plant:\n"
+        "  type: planar_arm\n"
+        "  preset: seed001\n";
     d.extra =
         "  # Q_c and Q_o of A_c^T P_c + P_c A_c + Q_c = 0 and A_o^T P_o + P_o A_o + Q_o = 0: a\n"
         "  # number q (q I) or an n x n matrix each. afc solves Pc and Po from kc, ko and these\n"
@@ -305,21 +271,10 @@ SchemeDefaults defaults_of(const std::string& scheme) {
     p.fuzzy_neural = examples::seed003_fuzzy_neural(runtime::FuzzyNeuralLaw::kComposite);
     d.file = io::freeze(p);
     d.plant =
-        "# Seed 003's gyroscope surrogate (design::GyroscopeSurrogate, J = I/2 = E1 = E2 = 1)\n"
-        "# without its delay (equations have none): theta'' = tau + psi'(theta)^2 sin theta\n"
-        "# cos theta - psi'(theta) sin theta with psi'(theta) = 1 / (1 + cos theta), and\n"
-        "# psi' = theta. x = [theta, theta', psi]: relative degrees [2, 1], psi' free of u.\n"
+        "# Seed 003's gyroscope surrogate (built in; x = [theta, theta', psi], the delayed-state\n"
+        "# disturbance with h = 0.02 s).\n"
         "plant:\n"
-        "  type: equations\n"
-        "  relative_degrees: [2, 1]\n"
-        "  inputs: 1\n"
-        "  states: [theta, theta_d, psi]\n"
-        "  f:\n"
-        "    - \"sin(theta)*cos(theta)/(1 + cos(theta))^2 - sin(theta)/(1 + cos(theta))\"\n"
-        "    - \"theta\"\n"
-        "  g:\n"
-        "    - [\"1\"]\n"
-        "    - [\"0\"]\n";
+        "  type: gyroscope_surrogate\n";
     d.extra =
         "  # Q of Lambda^T P + P Lambda + Q = 0 for the error dynamics Lambda = [-feedback; 1 0 "
         "0;\n"
@@ -328,20 +283,14 @@ SchemeDefaults defaults_of(const std::string& scheme) {
         "  # is an error).\n"
         "  lyapunov_q: 1.0\n";
     d.scenario =
-        "# Two references because the equations plant has two outputs (theta, psi); the\n"
-        "# controller reads the first as r_m, the input of its reference model. The cost\n"
-        "# measures psi - psi_m (docs/config.md).\n"
+        "# r_m = 125 is the input of the controller's reference model (psi_m -> 1); the cost\n"
+        "# measures psi - psi_m (docs/config.md). w = 2 sin t as in seed 003.\n"
         "scenario:\n"
         "  duration: 1.0\n"
         "  plant_step: 1.0e-4\n"
         "  initial_state: [0.0, 0.0, 0.0]\n"
-        "  references:\n"
-        "    - {shape: constant, offset: 125.0}\n"
-        "    - {shape: constant, offset: 0.0}\n"
-        "  # w = 2 sin t on theta'' (seed 003), none on psi'.\n"
-        "  disturbances:\n"
-        "    - {shape: sine, amplitude: 2.0, angular_frequency: 1.0}\n"
-        "    - {shape: constant, offset: 0.0}\n"
+        "  reference: {shape: constant, offset: 125.0}\n"
+        "  disturbance: {shape: sine, amplitude: 2.0, angular_frequency: 1.0}\n"
         "  transient: 0.5\n";
     d.tuning = "tuning:\n  algorithm: LN_BOBYQA\n  max_evaluations: 20\n" +
                std::string(

@@ -116,6 +116,37 @@ TEST(SchemeConfig, EverySchemesDesignReplays) {
   }
 }
 
+TEST(SchemeConfig, HinfTrackingRunsOnAnEquationsPlantWithRelativeDegreesTwoAndOne) {
+  // x = [theta, theta', psi] as equations: theta'' = f + u, psi' = theta (the surrogate without
+  // its delay). Two outputs, so two references and two disturbance channels.
+  const std::string hinf = short_defaults("hinf_tracking", "0.2");
+  const std::size_t plant = hinf.find("# Seed 003's gyroscope"),
+                    controller = hinf.find("controller:");
+  const std::string text =
+      hinf.substr(0, plant) +
+      "plant:\n  type: equations\n  relative_degrees: [2, 1]\n  inputs: 1\n"
+      "  states: [theta, theta_d, psi]\n"
+      "  f: [\"sin(theta)*cos(theta)/(1 + cos(theta))^2 - sin(theta)/(1 + cos(theta))\", "
+      "\"theta\"]\n  g: [[\"1\"], [\"0\"]]\n"
+      "scenario:\n  duration: 0.2\n  plant_step: 1.0e-4\n  initial_state: [0.0, 0.0, 0.0]\n"
+      "  references: [{shape: constant, offset: 125.0}, {shape: constant, offset: 0.0}]\n"
+      "  disturbances: [{shape: sine, amplitude: 2.0, angular_frequency: 1.0}, "
+      "{shape: constant}]\n  transient: 0.1\n\n" +
+      hinf.substr(controller);
+  const TuneConfig config = parse_tune_config(text, "hinf_equations.yaml");
+  EXPECT_EQ(controller_part(config.scheme_start), controller_part(seed_file("hinf_tracking")));
+  const auto target = make_config_target(config);
+  const tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
+  EXPECT_GT(run.metrics.controller_samples, 0);
+  EXPECT_TRUE(std::isfinite(run.metrics.ise));
+  // relative degrees [1, 2] put psi first: refused, naming the plant.
+  const std::string swapped =
+      replaced(text, "relative_degrees: [2, 1]", "relative_degrees: [1, 2]");
+  EXPECT_NE(error_of(swapped).find("plant: hinf_tracking needs relative_degrees [2, 1]"),
+            std::string::npos)
+      << error_of(swapped);
+}
+
 TEST(SchemeConfig, ShortTuneVerifiesAndReplaysToTheTunedCost) {
   const test::ScratchDir scratch("scheme-tune");
   std::string text = short_defaults("hybrid_petri_fnn", "0.5");
@@ -171,7 +202,7 @@ TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
 
   // hinf_tracking's fixed state layout on a two-state plant.
   const std::string hinf = default_scheme_config("hinf_tracking");
-  const std::size_t plant = hinf.find("plant:\n"), scenario = hinf.find("# Two references");
+  const std::size_t plant = hinf.find("plant:\n"), scenario = hinf.find("# r_m = 125");
   const std::string on_pendulum =
       hinf.substr(0, plant) +
       "plant: {type: inverted_pendulum, cart_mass: 1.0, pole_mass: 0.1, half_length: 0.5}\n\n" +

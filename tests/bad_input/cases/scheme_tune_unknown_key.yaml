@@ -7,20 +7,10 @@ format: afc-tune
 version: 1
 name: mimo_regularised_fuzzy_defaults
 
-# The two-link arm of seed 004 (design::PlanarArm; M(q) q'' + C(q, q') q' = tau) as
-# equations: q'' = -M^-1 C q' + M^-1 tau, x = [q1, q1', q2, q2'].
+# Seed 004's two-link arm (built in; preset seed004, x = [q1, q1', q2, q2']).
 plant:
-  type: equations
-  relative_degrees: [2, 2]
-  inputs: 2
-  states: [q1, q1d, q2, q2d]
-  constants: {a1: 3.12, a2: 0.75, a3: 0.8660254037844387, a4: 0.49999999999999994}
-  f:
-    - "-(a2*(-(a3*sin(q2) - a4*cos(q2))*q2d*q1d - (a3*sin(q2) - a4*cos(q2))*(q1d + q2d)*q2d) - (a2 + a3*cos(q2) + a4*sin(q2))*((a3*sin(q2) - a4*cos(q2))*q1d^2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"
-    - "-(-(a2 + a3*cos(q2) + a4*sin(q2))*(-(a3*sin(q2) - a4*cos(q2))*q2d*q1d - (a3*sin(q2) - a4*cos(q2))*(q1d + q2d)*q2d) + (a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*((a3*sin(q2) - a4*cos(q2))*q1d^2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"
-  g:
-    - ["a2 / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)", "-(a2 + a3*cos(q2) + a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"]
-    - ["-(a2 + a3*cos(q2) + a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)", "(a1 + 2*a3*cos(q2) + 2*a4*sin(q2)) / ((a1 + 2*a3*cos(q2) + 2*a4*sin(q2))*a2 - (a2 + a3*cos(q2) + a4*sin(q2))^2)"]
+  type: planar_arm
+  preset: seed004
 
 # The closed-loop simulation every candidate is priced on (docs/config.md).
 scenario:
