@@ -340,8 +340,9 @@ int main(int argc, char** argv) {
   CLI::App* report_command = app.add_subcommand(
       "report",
       "Draw the report of an afc tune output directory again from the files the run left there\n"
-      "(params.afc.json, trace.csv and, when present, convergence.csv, trace_paper.csv,\n"
-      "summary.txt): the figures as SVG and PNG (tracking, error, control input with its bound,\n"
+      "(params.afc.json, trace.csv and, when present, convergence.csv, trace_paper.csv or\n"
+      "trace_start.csv, summary.txt): the figures as SVG and PNG (tracking, error, control input "
+      "with its bound,\n"
       "parameter norms with the projection bounds, convergence) and one self-contained\n"
       "report.html. Writes into DIR unless --out names another directory.\n"
       "Exit code 0: written; 1: gnuplot failed; 2: bad input (missing or malformed files).\n"

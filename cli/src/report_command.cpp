@@ -57,12 +57,17 @@ std::string report_tune_directory(const std::string& dir, const std::string& out
   figures.title = root.filename().string();
   figures.trace_csv = trace_path;
   figures.columns = trace_columns(trace_path);
-  const fs::path paper = root / "trace_paper.csv";
-  if (fs::exists(paper)) {
-    figures.comparison_csv = paper.string();
-    figures.comparison_columns = trace_columns(paper.string());
-    figures.comparison_label = "paper";
+  // The start's run beside the tuned one: a seed example's paper values, or a scheme config's
+  // configured controller (tune_target_to_directory writes trace_<label>.csv).
+  for (const char* label : {"paper", "start"}) {
+    const fs::path start = root / ("trace_" + std::string(label) + ".csv");
+    if (!fs::exists(start))
+      continue;
+    figures.comparison_csv = start.string();
+    figures.comparison_columns = trace_columns(start.string());
+    figures.comparison_label = label;
     figures.run_label = "tuned";
+    break;
   }
   const fs::path convergence = root / "convergence.csv";
   if (fs::exists(convergence))
@@ -84,8 +89,9 @@ std::string report_tune_directory(const std::string& dir, const std::string& out
   table.header = {"quantity", "value"};
   table.rows.push_back({"frozen file", params_path});
   table.rows.push_back({"scheme", frozen.scheme});
-  for (const char* key : {"tool", "example", "paper", "config", "paper_cost", "tuned_cost",
-                          "initial_cost", "best_cost", "evaluations", "seconds", "interrupted"}) {
+  for (const char* key :
+       {"tool", "example", "paper", "config", "paper_cost", "start_cost", "tuned_cost",
+        "initial_cost", "best_cost", "evaluations", "seconds", "interrupted"}) {
     if (frozen.provenance.is_object() && frozen.provenance.contains(key))
       table.rows.push_back({key, text_of(frozen.provenance.at(key))});
   }
