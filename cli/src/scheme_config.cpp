@@ -360,7 +360,7 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
         parameters_(config.problem.parameters) {
     for (const auto& p : parameters_)
       paths_.push_back(config.tied_paths.at(p.name));
-    cases_.push_back({"config: plant and scenario", config.problem.plant, config.problem.scenario});
+    cases_.push_back({"nominal", config.problem.plant, config.problem.scenario});
     for (const tuning::TuningCase& v : config.problem.variations)
       cases_.push_back({v.name, v.plant, v.scenario});
     for (const auto& fields : paths_)
@@ -468,7 +468,9 @@ ExampleTuneRun tune_scheme_config_to_directory(const TuneConfig& config, const s
   job.config_sha256 = config.sha256;
   job.locations = &config.locations;
   job.start_label = "start";
-  job.provenance = {{"config", config.path}, {"name", config.name}};
+  // The variations' normalised plants and scenarios (the nominal one is the file's scenario).
+  job.provenance = {
+      {"config", config.path}, {"name", config.name}, {"scenario_cases", config.cases_json}};
   job.scenario = {{"plant", config.plant_json},
                   {"simulation", config.scenario_json},
                   {"cost", cost_to_json(settings.weights)}};

@@ -237,6 +237,27 @@ TEST(SchemeConfig, ARefusedCandidateIsAnInvalidCandidateNotACrash) {
   EXPECT_NE(e.failure.find("controller.lambda"), std::string::npos) << e.failure;
 }
 
+TEST(SchemeConfig, ScenarioCasesAreTheTargetsFurtherCases) {
+  // Case 1 (the arm with a heavier end effector) runs exactly as a config whose own plant is it.
+  const std::string base = short_defaults("mimo_regularised_fuzzy", "0.05");
+  const std::string with_case =
+      replaced(base, "  parameters:\n",
+               "  scenarios: {cases: [{name: heavy, plant: {me: 2.4}}], aggregate: worst}\n"
+               "  parameters:\n");
+  const TuneConfig config = parse_tune_config(with_case, "cases.yaml");
+  const auto target = make_config_target(config);
+  ASSERT_EQ(target->case_names(), (std::vector<std::string>{"nominal", "heavy"}));
+  const TuneConfig heavy = parse_tune_config(
+      replaced(base, "  preset: seed004\n", "  preset: seed004\n  me: 2.4\n"), "heavy.yaml");
+  const auto alone = make_config_target(heavy);
+  const std::vector<double> start = target->initial_values();
+  EXPECT_EQ(target->run_case(start, 1, false).metrics.ise,
+            alone->run_case(start, 0, false).metrics.ise);
+  EXPECT_NE(target->run_case(start, 0, false).metrics.ise,
+            target->run_case(start, 1, false).metrics.ise);
+  EXPECT_EQ(config_target_tuning(config).aggregation, tuning::Aggregation::kWorst);
+}
+
 TEST(SchemeConfig, OneTunableMayDriveSeveralFields) {
   std::string text = short_defaults("mimo_regularised_fuzzy", "0.01");
   text = replaced(text,
