@@ -10,6 +10,7 @@
 #include "afc/io/sha256.hpp"
 #include "afc/tuning/algorithms.hpp"
 #include "scenario_cases.hpp"
+#include "scheme_config.hpp"
 #include "yaml_json.hpp"
 
 namespace afc::cli {
@@ -145,7 +146,10 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
                   "initial_consequents", "adaptation", "robust", "b_hat", "nominal_point",
                   "output_limit"});
   if (c.at("scheme").string() != "gp_robust_fnn") {
-    c.at("scheme").fail("unknown scheme '" + c.at("scheme").string() + "' (known: gp_robust_fnn)");
+    std::string known;
+    for (const char* name : io::kSchemeNames)
+      known += (known.empty() ? "" : ", ") + std::string(name);
+    c.at("scheme").fail("unknown scheme '" + c.at("scheme").string() + "' (known: " + known + ")");
   }
   design::GpRobustFnnSpec spec;
   runtime::GpRobustFnnParams& b = spec.base;
@@ -241,10 +245,11 @@ design::GpRobustFnnSpec read_controller(const JsonField& c, int order) {
 }
 
 tuning::TunableParameter read_tunable(const JsonField& f) {
-  f.require_only({"name", "min", "max", "scale"});
+  f.require_only({"name", "min", "max", "scale", "paths"});
   tuning::TunableParameter p;
   p.name = f.at("name").string();
-  bool known = tuning::is_path_tunable(p.name);
+  // With `paths` the name is a label and the paths say what moves (checked by the caller).
+  bool known = tuning::is_path_tunable(p.name) || f.has("paths");
   for (const auto& n : tuning::tunable_names())
     known = known || n == p.name;
   if (!known) {
@@ -437,18 +442,32 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   config.name = root.at("name").string();
 
   tuning::TuningProblem& problem = config.problem;
+  config.tree = tree;
   problem.plant = read_plant(root.at("plant"));
   config.plant_json = plant_to_json(root.at("plant"));
+  // The four schemes frozen as given read their controller section as a frozen file's
+  // controller object (scheme_config.hpp); gp_robust_fnn's is a design.
+  if (const JsonField c = root.at("controller"); c.json().is_object() && c.has("scheme") &&
+                                                 c.at("scheme").json().is_string() &&
+                                                 is_frozen_layout_scheme(c.at("scheme").string()))
+    config.scheme = c.at("scheme").string();
+  const bool designed = config.scheme == "gp_robust_fnn";
   if (const auto* c = dynamic_cast<const design::CompanionPlant*>(problem.plant.get());
-      !c || c->output_count() != 1 || c->input_dimension() != 1) {
+      designed && (!c || c->output_count() != 1 || c->input_dimension() != 1)) {
     root.at("plant").fail(
         "gp_robust_fnn controls a companion-form plant with one input and one output "
         "(inverted_pendulum, flexible_joint_companion, equations with one output)");
   }
   const int order = problem.plant->state_dimension();
   problem.scenario = read_scenario(root.at("scenario"));
-  problem.spec = read_controller(root.at("controller"), order);
-  problem.scenario.sample_time = problem.spec.base.sample_time;
+  if (designed) {
+    problem.spec = read_controller(root.at("controller"), order);
+    problem.scenario.sample_time = problem.spec.base.sample_time;
+  } else {
+    check_plant_fits(config.scheme, *problem.plant, root.at("plant"));
+    config.scheme_start = read_scheme_controller(root.at("controller"), *problem.plant);
+    problem.scenario.sample_time = root.at("controller").at("sample_time").positive();
+  }
   const std::string why = problem.scenario.validate(*problem.plant);
   if (!why.empty()) {
     const auto colon = why.find(':');
@@ -466,6 +485,8 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
     static const tuning::WarmStart kWarmStarts[] = {tuning::WarmStart::kNone,
                                                     tuning::WarmStart::kIdentification};
     problem.warm_start = kWarmStarts[warm->choice({"none", "identification"})];
+    if (!designed && problem.warm_start != tuning::WarmStart::kNone)
+      warm->fail("identification warm-starts gp_robust_fnn's consequents only");
   }
   if (auto sc = t.find("scenarios")) {
     sc->require_only({"mass_scales", "cases", "aggregate", "cvar_alpha", "threads"});
@@ -489,9 +510,29 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
       problem.threads = static_cast<int>(n);
     }
   }
+  // Every case's plant must fit the scheme (the controller is read once, for case 0's plant).
+  for (const tuning::TuningCase& v : problem.variations) {
+    if (designed)
+      break;
+    try {
+      check_plant_fits(config.scheme, *v.plant, root.at("plant"));
+    } catch (const io::InputError& e) {
+      t.at("scenarios").fail("case '" + v.name + "': " + e.reason());
+    }
+    if (v.plant->state_dimension() != problem.plant->state_dimension() ||
+        v.plant->input_dimension() != problem.plant->input_dimension())
+      t.at("scenarios").fail("case '" + v.name + "': its plant has another shape than plant's");
+  }
   problem.search.algorithm = t.at("algorithm").string();
   if (!tuning::is_tuning_algorithm(problem.search.algorithm)) {
     t.at("algorithm").fail(tuning::unknown_algorithm_reason(problem.search.algorithm, false));
+  }
+  if (!designed && !tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
+    t.at("algorithm")
+        .fail("scheme " + config.scheme +
+              " is tuned by derivative-free NLopt searches only (e.g. LN_BOBYQA, LN_SBPLX, "
+              "GN_CRS2_LM; see afc list); '" +
+              problem.search.algorithm + "' is not one");
   }
   if (problem.search.algorithm == "ipopt" &&
       !dynamic_cast<const design::InvertedPendulum*>(problem.plant.get())) {
@@ -521,13 +562,50 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   for (std::size_t i = 0; i < params.size(); ++i) {
     const JsonField item = params.element(i);
     tuning::TunableParameter p = read_tunable(item);
+    if (auto paths = item.find("paths")) {
+      // One tunable written into several fields (e.g. lambda[0] and lambda[1] kept equal).
+      if (designed)
+        paths->fail("tied paths are for the schemes frozen as given, not gp_robust_fnn");
+      if (paths->size() == 0)
+        paths->fail("name at least one field");
+      std::vector<std::string> fields;
+      double start = 0.0;
+      for (std::size_t k = 0; k < paths->size(); ++k) {
+        const JsonField path_item = paths->element(k);
+        const std::string field = path_item.string();
+        if (!tuning::is_path_tunable(field))
+          path_item.fail("'" + field + "' is not a path into the controller section");
+        const nlohmann::json one = {{"name", field}};
+        double value = 0.0;
+        try {
+          value = configured_number(tree, field, JsonField(one, path, path_item.path()));
+        } catch (const io::InputError& e) {
+          path_item.fail(e.reason());  // the path's own place, not a made-up ".name"
+        }
+        if (k > 0 && value != start)
+          path_item.fail("tied fields must start at one value (" + fields.front() + " holds " +
+                         std::to_string(start) + ")");
+        start = value;
+        fields.push_back(field);
+      }
+      config.tied_paths[p.name] = fields;
+    } else if (!designed) {
+      config.tied_paths[p.name] = {p.name};
+    }
+    if (!designed && !item.has("paths") && !tuning::is_path_tunable(p.name)) {
+      item.at("name").fail("scheme " + config.scheme +
+                           " tunes fields of the controller section by their path (e.g. "
+                           "controller.eta_f, controller.lambda[0]), not '" +
+                           p.name + "'");
+    }
     for (const auto& other : problem.parameters) {
       if (other.name == p.name)
         item.at("name").fail("'" + p.name + "' is listed twice");
     }
-    const double start = tuning::is_path_tunable(p.name)
-                             ? configured_number(tree, p.name, item)
-                             : tuning::tunable_value(problem.spec, p.name);
+    const double start =
+        !designed ? configured_number(tree, config.tied_paths.at(p.name).front(), item)
+        : tuning::is_path_tunable(p.name) ? configured_number(tree, p.name, item)
+                                          : tuning::tunable_value(problem.spec, p.name);
     if (!(start >= p.lower && start <= p.upper)) {
       item.fail("the controller's value of " + p.name + " lies outside [min, max]");
     }
@@ -538,6 +616,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   // Path tunables: each candidate's spec is read again from the controller section with its
   // values written in, so every check of the config applies to it (a value the reader refuses
   // makes an invalid candidate, priced as such, never a crash).
+  if (!designed) {
+    // Checked once more as a whole through the target that will tune it.
+    return config;
+  }
   bool any_path = false;
   for (const auto& p : problem.parameters)
     any_path = any_path || tuning::is_path_tunable(p.name);
@@ -574,6 +656,10 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
 }
 
 }  // namespace
+
+nlohmann::json::json_pointer tunable_path_pointer(const std::string& path) {
+  return path_pointer(path);
+}
 
 TuneConfig parse_tune_config(const std::string& text, const std::string& path) {
   const YamlDocument document = parse_yaml_document(text, path);

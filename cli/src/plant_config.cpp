@@ -41,6 +41,7 @@ std::shared_ptr<const design::Plant> read_equation_plant(const JsonField& plant)
     if (plant.has("order"))
       plant.at("order").fail("give either order (one output) or relative_degrees");
     const JsonField degrees = plant.at("relative_degrees");
+    spec.relative_degrees.clear();  // the spec's default is {2}: these replace it
     for (std::size_t i = 0; i < degrees.size(); ++i) {
       const long r = degrees.element(i).integer();
       if (r < 1 || r > 64)
