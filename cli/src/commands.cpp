@@ -124,6 +124,23 @@ void add_metric_rows(ReportTable& table, const std::vector<const design::Metrics
   row("diverged", [&](std::size_t i) { return std::string(runs[i]->diverged ? "yes" : "no"); });
   row("saturated samples",
       [&](std::size_t i) { return std::to_string(runs[i]->saturated_samples); });
+  row("ITAE", [&](std::size_t i) { return exact(runs[i]->itae); });
+  row("RMS e", [&](std::size_t i) { return exact(runs[i]->rms_error); });
+  row("RMS u", [&](std::size_t i) { return exact(runs[i]->rms_u); });
+  row("total variation of u", [&](std::size_t i) { return exact(runs[i]->u_total_variation); });
+  row("saturation fraction", [&](std::size_t i) { return exact(runs[i]->saturation_fraction); });
+  // Observer errors only for controllers with a state estimate (empty cell for the others).
+  const bool any_observer = std::any_of(
+      runs.begin(), runs.end(), [](const design::Metrics* m) { return m->observer_samples > 0; });
+  if (any_observer) {
+    auto observed = [&](double design::Metrics::*field) {
+      return [&runs, field](std::size_t i) {
+        return runs[i]->observer_samples > 0 ? exact(runs[i]->*field) : std::string();
+      };
+    };
+    row("max ||x - x_hat||", observed(&design::Metrics::max_observer_error));
+    row("RMS ||x - x_hat||", observed(&design::Metrics::rms_observer_error));
+  }
 }
 
 ReportTable tune_table(const TuneConfig& config, const tuning::TuningOutcome& o) {
@@ -149,14 +166,26 @@ std::string format_metrics(const design::Metrics& m, double cost) {
   out << "  cost: " << exact(cost) << "\n";
   out << "  ise: " << exact(m.ise) << "\n";
   out << "  iae: " << exact(m.iae) << "\n";
+  out << "  itae: " << exact(m.itae) << "\n";
+  out << "  rms_error: " << exact(m.rms_error) << "\n";
   out << "  max_error_after_transient: " << exact(m.max_error_after_transient) << "\n";
   out << "  max_abs_u: " << exact(m.max_abs_u) << "\n";
   out << "  control_energy: " << exact(m.control_energy) << "\n";
+  out << "  rms_u: " << exact(m.rms_u) << "\n";
+  out << "  u_total_variation: " << exact(m.u_total_variation) << "\n";
   out << "  simulated_time: " << exact(m.simulated_time) << "\n";
   out << "  diverged: " << (m.diverged ? "true" : "false") << "\n";
+  out << "  controller_samples: " << m.controller_samples << "\n";
   out << "  fault_samples: " << m.fault_samples << "\n";
   out << "  gain_floor_samples: " << m.gain_floor_samples << "\n";
   out << "  saturated_samples: " << m.saturated_samples << "\n";
+  out << "  saturation_fraction: " << exact(m.saturation_fraction) << "\n";
+  // Only controllers with a state estimate (an observer) have an observer error.
+  if (m.observer_samples > 0) {
+    out << "  observer_samples: " << m.observer_samples << "\n";
+    out << "  max_observer_error: " << exact(m.max_observer_error) << "\n";
+    out << "  rms_observer_error: " << exact(m.rms_observer_error) << "\n";
+  }
   out << "  max_parameter_norms:";
   for (double v : m.max_parameter_norms)
     out << " " << exact(v);

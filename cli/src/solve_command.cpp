@@ -1,6 +1,7 @@
 #include "solve_command.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "afc/design/lyapunov.hpp"
 #include "afc/design/riccati.hpp"
@@ -15,6 +16,8 @@ namespace {
 nlohmann::json lyapunov_json(const design::LyapunovResult& r, const char* equation) {
   return {{"equation", equation},
           {"status", "ok"},
+          {"method", "bartels-stewart"},
+          {"fallback", nullptr},
           {"X", io::to_json_rows(r.x)},
           {"relative_residual", r.relative_residual},
           {"eigenvalue_gap", r.eigenvalue_gap},
@@ -22,13 +25,37 @@ nlohmann::json lyapunov_json(const design::LyapunovResult& r, const char* equati
           {"refinement_steps", r.refinement_steps}};
 }
 
-nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation) {
-  return {{"equation", equation},
-          {"status", "ok"},
-          {"X", io::to_json_rows(r.x)},
-          {"relative_residual", r.relative_residual},
-          {"closed_loop_abscissa", r.closed_loop_abscissa},
-          {"newton_steps", r.newton_steps}};
+// "schur", "doubling" or "qz", with "+newton" when refinement steps were kept.
+std::string riccati_method(const design::RiccatiResult& r) {
+  std::string name;
+  switch (r.method) {
+    case design::RiccatiMethod::kHamiltonianSchur:
+      name = "schur";
+      break;
+    case design::RiccatiMethod::kDoubling:
+      name = "doubling";
+      break;
+    case design::RiccatiMethod::kGeneralisedSchur:
+      name = "qz";
+      break;
+  }
+  return r.newton_steps > 0 ? name + "+newton" : name;
+}
+
+nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation, bool discrete) {
+  nlohmann::json j = {{"equation", equation},
+                      {"status", "ok"},
+                      {"method", riccati_method(r)},
+                      {"fallback", r.fallback.empty() ? nlohmann::json() : r.fallback},
+                      {"X", io::to_json_rows(r.x)},
+                      {"relative_residual", r.relative_residual},
+                      {"closed_loop_abscissa", r.closed_loop_abscissa},
+                      {"newton_steps", r.newton_steps}};
+  if (discrete)
+    j["doubling_steps"] = r.doubling_steps;
+  if (!r.reason.empty())  // a solved problem's reason is a warning (CARE: near-axis spectrum)
+    j["warning"] = r.reason;
+  return j;
 }
 
 // A solver's reason such as "Q must be symmetric" names its matrix first: report it as that field.
@@ -115,9 +142,11 @@ int solve_text(const std::string& kind, const std::string& text, const std::stri
       if (!r.ok())
         failure = r.reason;
       else
-        result = riccati_json(r, kind == "care"
-                                     ? "A^T X + X A - X G X + Q = 0"
-                                     : "A^T X A - X - A^T X B (R + B^T X B)^{-1} B^T X A + Q = 0");
+        result = riccati_json(r,
+                              kind == "care"
+                                  ? "A^T X + X A - X G X + Q = 0"
+                                  : "A^T X A - X - A^T X B (R + B^T X B)^{-1} B^T X A + Q = 0",
+                              kind == "dare");
     }
     if (!failure.empty()) {
       err << "error: " << problem_path << ": no solution: " << failure << "\n";

@@ -69,9 +69,10 @@ bool symmetric(const Eigen::MatrixXd& m) {
          1e-13 * std::max(1.0, m.norm()) * static_cast<double>(m.rows());
 }
 
-// Validates A, Q (and G or B, R) and forms G = B R^{-1} B^T. Empty string when valid.
+// Validates A, Q (and B, R, whose Cholesky factor is left in `r_factor`). Empty string when valid.
 std::string check_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd* b,
-                         const Eigen::MatrixXd* r, const Eigen::MatrixXd& q) {
+                         const Eigen::MatrixXd* r, const Eigen::MatrixXd& q,
+                         Eigen::LLT<Eigen::MatrixXd>* r_factor = nullptr) {
   const Eigen::Index n = a.rows();
   if (n == 0 || a.cols() != n)
     return "A must be square and non-empty";
@@ -92,7 +93,8 @@ std::string check_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd* b,
       return why;
     if (!symmetric(*r))
       return "R must be symmetric";
-    if (Eigen::LLT<Eigen::MatrixXd>(*r).info() != Eigen::Success)
+    r_factor->compute(*r);
+    if (r_factor->info() != Eigen::Success)
       return "R must be positive definite";
   }
   return {};
@@ -102,6 +104,20 @@ Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& m) {
   return 0.5 * (m + m.transpose());
 }
 
+// Averages the two triangles in place (the values of 0.5 (M + M^T), without a temporary).
+void symmetrise(Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < m.rows(); ++i)
+      m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
+}
+
+// G = B R^{-1} B^T from the Cholesky factor of R, exactly symmetric.
+Eigen::MatrixXd control_weight(const Eigen::MatrixXd& b, const Eigen::LLT<Eigen::MatrixXd>& r) {
+  Eigen::MatrixXd g = b * r.solve(b.transpose());
+  symmetrise(g);
+  return g;
+}
+
 RiccatiResult no_stabilising_solution(std::string reason) {
   RiccatiResult r;
   r.status = RiccatiStatus::kNoStabilisingSolution;
@@ -109,44 +125,34 @@ RiccatiResult no_stabilising_solution(std::string reason) {
   return r;
 }
 
-// LU factors of Y1 (LAPACK dgetrf: P Y1 = L U, packed), kept by the CARE for its Newton steps.
-struct BasisFactor {
-  Eigen::MatrixXd lu;
-  std::vector<int> pivots;
-};
-
-// X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2]
-// (LAPACK LU of Y1 with partial pivoting; X^T = Y1^{-T} Y2^T). Fails when the 1-norm condition
-// estimate of Y1 is below 1e-14.
-bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x,
-                         BasisFactor& factor) {
-  Eigen::MatrixXd& y1 = factor.lu;
-  y1 = basis.topRows(n);
-  const int order = static_cast<int>(n);
-  std::vector<int>& pivots = factor.pivots;
-  pivots.resize(static_cast<std::size_t>(n));
-  std::vector<int> iwork(static_cast<std::size_t>(n));
-  std::vector<double> work(static_cast<std::size_t>(4 * n));
-  const double y1_norm = y1.cwiseAbs().colwise().sum().maxCoeff();
+// X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2], the
+// first n columns of a 2n x 2n column-major array with leading dimension 2n (LAPACK LU of Y1
+// with partial pivoting; X^T = Y1^{-T} Y2^T). Fails when the 1-norm condition estimate of Y1 is
+// below 1e-14. The caller's storage receives the LU factors of Y1 (`lu`, n x n, and `pivots`),
+// which the CARE's Newton steps reuse; `iwork` (n) and `work` (4 n) are scratch.
+bool solution_from_basis(const double* basis, int n, double* lu, int* pivots, int* iwork,
+                         double* work, Eigen::MatrixXd& x) {
+  const int ld = 2 * n;
+  using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  const ConstBlock y1(basis, n, n, Eigen::OuterStride<>(ld)),
+      y2(basis + n, n, n, Eigen::OuterStride<>(ld));
+  Eigen::Map<Eigen::MatrixXd> factor(lu, n, n);
+  factor = y1;
+  const double y1_norm = factor.cwiseAbs().colwise().sum().maxCoeff();
   int info = 0;
-  dgetrf_(&order, &order, y1.data(), &order, pivots.data(), &info);
+  dgetrf_(&n, &n, lu, &n, pivots, &info);
   if (info != 0)
     return false;
   double rcond = 0.0;
-  dgecon_("1", &order, y1.data(), &order, &y1_norm, &rcond, work.data(), iwork.data(), &info, 1);
+  dgecon_("1", &n, lu, &n, &y1_norm, &rcond, work, iwork, &info, 1);
   if (info != 0 || !(rcond >= 1e-14))
     return false;
-  Eigen::MatrixXd xt = basis.bottomRows(n).transpose();
-  dgetrs_("T", &order, &order, y1.data(), &order, pivots.data(), xt.data(), &order, &info, 1);
+  x = y2.transpose();  // X^T after the solve; its symmetric part is X's
+  dgetrs_("T", &n, &n, lu, &n, pivots, x.data(), &n, &info, 1);
   if (info != 0)
     return false;
-  x = symmetric_part(xt.transpose());
+  symmetrise(x);
   return x.allFinite();
-}
-
-bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::MatrixXd& x) {
-  BasisFactor unused;
-  return solution_from_basis(basis, n, x, unused);
 }
 
 // The Newton-Kleinman correction N of (A - G X)^T N + N (A - G X) = -R(X) from the Schur form
@@ -154,24 +160,28 @@ bool solution_from_basis(const Eigen::MatrixXd& basis, Eigen::Index n, Eigen::Ma
 // Hamiltonian satisfies A - G X = U11 T11 U11^{-1} for the Schur solution X, so N = U11^{-T} M
 // U11^{-1} with T11^T M + M T11 = -U11^T R(X) U11 (quasi-triangular, Bartels-Stewart's back
 // substitution only). After a correction the identity holds only to first order, which makes
-// this an inexact Newton step; the caller keeps a step only when the residual falls.
-bool care_correction_from_schur(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
-                                const BasisFactor& factor, const Eigen::MatrixXd& rx,
-                                Eigen::MatrixXd& correction) {
-  const int n = static_cast<int>(t11.rows());
-  Eigen::MatrixXd ru, m;
-  detail::gemm('N', 'N', -1.0, rx, u11, 0.0, ru);
-  detail::gemm('T', 'N', 1.0, u11, ru, 0.0, m);
-  detail::solve_quasi_triangular_lyapunov(t11, m);
+// this an inexact Newton step; the caller keeps a step only when the residual falls. `u11` is
+// the leading n x n block of the Schur vectors (leading dimension 2 n), `lu`/`pivots` the LU
+// factors of it; `scratch` is work of the caller's that keeps its size between calls.
+bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11, const double* lu,
+                                const int* pivots, const Eigen::MatrixXd& rx,
+                                Eigen::MatrixXd& scratch, Eigen::MatrixXd& correction) {
+  const int n = static_cast<int>(t11.rows()), ld = 2 * n;
+  scratch.resize(n, n);
+  correction.resize(n, n);
+  detail::gemm('N', 'N', n, n, n, -1.0, rx.data(), n, u11, ld, 0.0, scratch.data(), n);
+  detail::gemm('T', 'N', n, n, n, 1.0, u11, ld, scratch.data(), n, 0.0, correction.data(), n);
+  detail::solve_quasi_triangular_lyapunov(t11, correction);
   int info = 0;
-  dgetrs_("T", &n, &n, factor.lu.data(), &n, factor.pivots.data(), m.data(), &n, &info, 1);
+  dgetrs_("T", &n, &n, lu, &n, pivots, correction.data(), &n, &info, 1);
   if (info != 0)
     return false;
-  correction = m.transpose();
-  dgetrs_("T", &n, &n, factor.lu.data(), &n, factor.pivots.data(), correction.data(), &n, &info, 1);
+  scratch = correction.transpose();
+  dgetrs_("T", &n, &n, lu, &n, pivots, scratch.data(), &n, &info, 1);
   if (info != 0)
     return false;
-  correction = symmetric_part(correction);
+  correction.swap(scratch);
+  symmetrise(correction);
   return correction.allFinite();
 }
 
@@ -220,41 +230,87 @@ constexpr double kUnmovedSolution = 1e-8;
 // Largest relative size of a Newton correction computed from the Hamiltonian's Schur form.
 constexpr double kTrustedSchurCorrection = 1e-6;
 
-Eigen::MatrixXd care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
-                                     const Eigen::MatrixXd& q, const Eigen::MatrixXd& x) {
-  Eigen::MatrixXd r = q, gx;
+// R(X) = A^T X + X A - X G X + Q (its symmetric part) into `r`; `gx` is scratch. Both keep their
+// storage between calls of the same size.
+void care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& x, Eigen::MatrixXd& r,
+                          Eigen::MatrixXd& gx) {
+  r = q;
   detail::gemm('T', 'N', 1.0, a, x, 1.0, r);
   detail::gemm('N', 'N', 1.0, x, a, 1.0, r);
   detail::gemm('N', 'N', 1.0, g, x, 0.0, gx);
   detail::gemm('N', 'N', -1.0, x, gx, 1.0, r);
-  return symmetric_part(r);
+  symmetrise(r);
+}
+
+// The step length t in [0, 2] that minimises f(t) = ||(1 - t) R - t^2 V||_F^2 (Benner & Byers'
+// exact line search), from <R, R>, <R, V> and <V, V>: f is a quartic, so the best of a coarse
+// grid is polished by Newton's method on f' (a cubic), kept only if it lowers f.
+double exact_line_search(double rr, double rv, double vv) {
+  auto f = [&](double t) {
+    return (1 - t) * (1 - t) * rr - 2 * (1 - t) * t * t * rv + t * t * t * t * vv;
+  };
+  double best_t = 1.0, best_f = f(1.0);
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.1 * i;
+    if (f(t) < best_f)
+      best_f = f(t), best_t = t;
+  }
+  double t = best_t;
+  for (int iteration = 0; iteration < 6; ++iteration) {
+    // f'(t) = -2 (1 - t) rr - 2 (2 t - 3 t^2) rv + 4 t^3 vv; f''(t) = 2 rr - 2 (2 - 6 t) rv +
+    // 12 t^2 vv.
+    const double d1 = -2 * (1 - t) * rr - 2 * (2 * t - 3 * t * t) * rv + 4 * t * t * t * vv;
+    const double d2 = 2 * rr - 2 * (2 - 6 * t) * rv + 12 * t * t * vv;
+    if (!(d2 > 0.0))
+      break;
+    t = std::clamp(t - d1 / d2, 0.0, 2.0);
+  }
+  return f(t) < best_f ? t : best_t;
 }
 
 RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                         const Eigen::MatrixXd& q, const RiccatiOptions& options) {
   RiccatiResult result;
-  const int n = static_cast<int>(a.rows());
+  const int n = static_cast<int>(a.rows()), m = 2 * n;
+  // Every array of the Schur solve lives in one block of doubles and one of integers: at the
+  // orders where a CARE takes microseconds, a dozen separate allocations are a visible part of it.
+  int sdim = 0, info = 0, lwork = small_workspace(m);
+  const std::size_t mm = static_cast<std::size_t>(m) * m, nn = static_cast<std::size_t>(n) * n;
+  std::vector<double> doubles(2 * mm + 2 * static_cast<std::size_t>(m) + nn +
+                              static_cast<std::size_t>(lwork));
+  std::vector<int> ints(static_cast<std::size_t>(m + 2 * n));
+  double* const h_data = doubles.data();
+  double* const vs = h_data + mm;
+  double* const wr = vs + mm;
+  double* const wi = wr + m;
+  double* const y1_lu = wi + m;
+  double* work = y1_lu + nn;
+  int* const bwork = ints.data();
+  int* const pivots = bwork + m;
+  int* const iwork = pivots + n;
+
   // Scaling X = alpha X~: A^T X~ + X~ A - X~ (alpha G) X~ + Q / alpha = 0.
-  const double g_norm = g.norm(), q_norm = q.norm();
+  const double g_norm = g.norm(), q_norm = q.norm(), a_norm = a.norm();
   const double alpha = g_norm > 0.0 && q_norm > 0.0 ? std::sqrt(q_norm / g_norm) : 1.0;
-  Eigen::MatrixXd h(2 * n, 2 * n);
+  Eigen::Map<Eigen::MatrixXd> h(h_data, m, m);
   h << a, -alpha * g, -q / alpha, -a.transpose();
 
   // Ordered real Schur form of the Hamiltonian: its stable invariant subspace gives X.
-  const int m = 2 * n;
-  int sdim = 0, info = 0, lwork = -1;
-  std::vector<double> wr(m), wi(m);
-  Eigen::MatrixXd vs(m, m);
-  std::vector<int> bwork(m);
-  double query = 0.0;
+  std::vector<double> large_work;  // only where LAPACK's blocking wants more than `work`
   if (m > kSkipQueryUpTo) {
-    dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(),
-           vs.data(), &m, &query, &lwork, bwork.data(), &info, 1, 1);
+    double query = 0.0;
+    int query_size = -1;
+    dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, &query,
+           &query_size, bwork, &info, 1, 1);
+    if (static_cast<int>(query) > lwork) {
+      lwork = static_cast<int>(query);
+      large_work.resize(static_cast<std::size_t>(lwork));
+      work = large_work.data();
+    }
   }
-  lwork = std::max(small_workspace(m), static_cast<int>(query));
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  dgees_("V", "S", select_left_half_plane, &m, h.data(), &m, &sdim, wr.data(), wi.data(), vs.data(),
-         &m, work.data(), &lwork, bwork.data(), &info, 1, 1);
+  dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
+         bwork, &info, 1, 1);
   if (info != 0 && info != m + 2) {
     return no_stabilising_solution("LAPACK dgees failed (info " + std::to_string(info) + ")");
   }
@@ -275,35 +331,38 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
         "detectable?)");
   }
   const bool near_axis = closest <= options.boundary_tolerance * h_norm;
-  Eigen::MatrixXd x;
-  BasisFactor factor;
-  if (!solution_from_basis(vs.leftCols(n), n, x, factor)) {
+  Eigen::MatrixXd x(n, n);
+  if (!solution_from_basis(vs, n, y1_lu, pivots, iwork, work, x)) {
     return no_stabilising_solution(
         "the stable invariant subspace has a singular upper block: no stabilising solution");
   }
   x *= alpha;
-  const Eigen::MatrixXd schur_solution = x;
 
   // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
   // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N. Each step
   // first tries the correction from the Hamiltonian's Schur form (no new Schur form); only if
   // that does not lower the residual, the exact step with a Lyapunov solve of its own.
   // The residual matrix of the current X is kept: it is the right-hand side of the next step.
-  const double a_norm = a.norm();
   auto relative = [&](const Eigen::MatrixXd& xx, const Eigen::MatrixXd& residual_matrix) {
-    const double scale = q_norm + 2.0 * a_norm * xx.norm() + xx.squaredNorm() * g_norm;
+    const double squared = xx.squaredNorm();
+    const double scale = q_norm + 2.0 * a_norm * std::sqrt(squared) + squared * g_norm;
     return scale > 0.0 ? residual_matrix.norm() / scale : residual_matrix.norm();
   };
-  Eigen::MatrixXd rx = care_residual_matrix(a, g, q, x), candidate_rx;
+  Eigen::MatrixXd rx, candidate_rx, gx;
+  care_residual_matrix(a, g, q, x, rx, gx);
   double residual = relative(x, rx);
-  Eigen::MatrixXd closed_loop, gn, v, dn;
-  const Eigen::MatrixXd t11 = h.topLeftCorner(n, n), u11 = vs.topLeftCorner(n, n);
+  // An upper bound on ||X - X_schur||_F: the sum of the accepted corrections' norms.
+  double moved = 0.0;
+  int exact_steps = 0;
+  Eigen::MatrixXd closed_loop, gn, v, dn, candidate, scratch, t11;
   for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
        ++step) {
+    if (step == 0)
+      t11 = h.topLeftCorner(n, n);
     bool improved = false;
     for (const bool from_schur : {true, false}) {
       if (from_schur) {
-        if (!care_correction_from_schur(t11, u11, factor, rx, dn))
+        if (!care_correction_from_schur(t11, vs, y1_lu, pivots, rx, scratch, dn))
           continue;
       } else {
         closed_loop = a;
@@ -315,28 +374,23 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
       }
       detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
       detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
-      // f(t) = ||(1 - t) R - t^2 V||^2: minimise over t in [0, 2] on a fine grid then polish.
-      const double rr = rx.squaredNorm(), rv = (rx.array() * v.array()).sum(), vv = v.squaredNorm();
-      auto f = [&](double t) {
-        return (1 - t) * (1 - t) * rr - 2 * (1 - t) * t * t * rv + t * t * t * t * vv;
-      };
-      double best_t = 1.0, best_f = f(1.0);
-      for (int i = 0; i <= 200; ++i) {
-        const double t = 0.01 * i;
-        if (f(t) < best_f)
-          best_f = f(t), best_t = t;
-      }
-      Eigen::MatrixXd candidate = symmetric_part(x + best_t * dn);
+      const double best_t =
+          exact_line_search(rx.squaredNorm(), (rx.array() * v.array()).sum(), v.squaredNorm());
+      const double step_norm = best_t * dn.norm();
       // The Schur-form correction is exact only at the Schur solution; a large one (an
       // ill-conditioned problem) is not trusted and the exact step is tried instead.
-      if (from_schur && best_t * dn.norm() > kTrustedSchurCorrection * x.norm())
+      if (from_schur && step_norm > kTrustedSchurCorrection * x.norm())
         continue;
-      candidate_rx = care_residual_matrix(a, g, q, candidate);
+      candidate = x + best_t * dn;
+      symmetrise(candidate);
+      care_residual_matrix(a, g, q, candidate, candidate_rx, gx);
       const double candidate_residual = relative(candidate, candidate_rx);
       if (candidate_residual < residual) {
-        x = std::move(candidate);
-        std::swap(rx, candidate_rx);
+        x.swap(candidate);
+        rx.swap(candidate_rx);
         residual = candidate_residual;
+        moved += step_norm;
+        exact_steps += from_schur ? 0 : 1;
         improved = true;
         break;
       }
@@ -345,11 +399,16 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
       break;
     result.newton_steps = step + 1;
   }
+  if (exact_steps > 0) {
+    result.fallback = std::to_string(exact_steps) + " of " + std::to_string(result.newton_steps) +
+                      " Newton steps solved a Lyapunov equation of their own (the correction "
+                      "from the Schur form did not lower the residual)";
+  }
   // The closed-loop eigenvalues of the Schur solution are the stable Hamiltonian eigenvalues
   // (A - G Y2 Y1^{-1} = Y1 T11 Y1^{-1}), already computed; they are recomputed from A - G X when
   // the spectrum is near the axis or the Newton steps moved X noticeably.
   result.closed_loop_abscissa = -std::numeric_limits<double>::infinity();
-  if (near_axis || (x - schur_solution).norm() > kUnmovedSolution * x.norm()) {
+  if (near_axis || moved > kUnmovedSolution * x.norm()) {
     closed_loop = a;
     detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
     result.closed_loop_abscissa =
@@ -390,7 +449,9 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
 double care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Eigen::MatrixXd& q,
                      const Eigen::MatrixXd& x) {
   const double scale = q.norm() + 2.0 * a.norm() * x.norm() + x.squaredNorm() * g.norm();
-  const double r = care_residual_matrix(a, g, q, x).norm();
+  Eigen::MatrixXd residual_matrix, gx;
+  care_residual_matrix(a, g, q, x, residual_matrix, gx);
+  const double r = residual_matrix.norm();
   return scale > 0.0 ? r / scale : r;
 }
 
@@ -403,10 +464,11 @@ RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options) {
   RiccatiResult result;
-  result.reason = check_inputs(a, &b, &r, q);
+  Eigen::LLT<Eigen::MatrixXd> r_factor;
+  result.reason = check_inputs(a, &b, &r, q, &r_factor);
   if (!result.reason.empty())
     return result;
-  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
+  const Eigen::MatrixXd g = control_weight(b, r_factor);
   return care_core(a, g, q, options);
 }
 
@@ -439,47 +501,104 @@ double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
 
 namespace {
 
-// K = (R + B^T X B)^{-1} B^T X A.
-Eigen::MatrixXd dare_gain(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                          const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
-  Eigen::MatrixXd btx, btxa;
-  detail::gemm('T', 'N', 1.0, b, x, 0.0, btx);
-  detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
-  return Eigen::MatrixXd((r + btx * b).ldlt().solve(btxa));
-}
+// The DARE at one X, with what a Newton-Hewer step needs: K = (R + B^T X B)^{-1} B^T X A, the
+// closed loop A_c = A - B K and the residual matrix R(X) = A^T X A - X - A^T X B K + Q (its
+// symmetric part), with the relative residual of dare_residual(). The members keep their storage
+// from one X to the next.
+struct DareEvaluation {
+  Eigen::MatrixXd k, closed_loop, residual;
+  double relative = 0.0;
+  Eigen::MatrixXd btx, btxa, xa, atxa, feedback;
+  Eigen::LDLT<Eigen::MatrixXd> weight;
 
-// Spectral radius of A - B K(X) from its eigenvalues (NaN when they could not be computed).
-double dare_closed_loop_radius(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                               const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
-  Eigen::MatrixXd closed_loop = a;
-  detail::gemm('N', 'N', -1.0, b, dare_gain(a, b, r, x), 1.0, closed_loop);
-  return largest(eigenvalues(closed_loop), [](const auto& lambda) { return std::abs(lambda); });
-}
-
-// Newton-Hewer: X+ solves A_k^T X+ A_k - X+ + Q + K_k^T R K_k = 0 with A_k = A - B K_k, while
-// the relative residual is above the threshold and keeps falling. Returns the residual of x.
-double refine_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
-                   const Eigen::MatrixXd& r, const RiccatiOptions& options, Eigen::MatrixXd& x,
-                   int& steps) {
-  double residual = dare_residual(a, b, q, r, x);
-  Eigen::MatrixXd closed_loop;
-  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
-       ++step) {
-    const Eigen::MatrixXd k = dare_gain(a, b, r, x);
+  void evaluate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
+    detail::gemm('T', 'N', 1.0, b, x, 0.0, btx);
+    detail::gemm('N', 'N', 1.0, btx, a, 0.0, btxa);
+    weight.compute(r + btx * b);
+    k = weight.solve(btxa);
+    detail::gemm('N', 'N', 1.0, x, a, 0.0, xa);
+    detail::gemm('T', 'N', 1.0, a, xa, 0.0, atxa);
+    detail::gemm('T', 'N', 1.0, btxa, k, 0.0, feedback);  // A^T X B K
+    residual = atxa - x - feedback + q;
+    symmetrise(residual);
+    const double scale = q.norm() + x.norm() + atxa.norm() + feedback.norm();
+    relative = scale > 0.0 ? residual.norm() / scale : residual.norm();
     closed_loop = a;
     detail::gemm('N', 'N', -1.0, b, k, 1.0, closed_loop);
-    const LyapunovResult s =
-        solve_discrete_lyapunov(closed_loop, symmetric_part(q + k.transpose() * r * k));
-    if (!s.ok())
+  }
+};
+
+// The Newton-Hewer correction D: X + D is the Newton-Hewer iterate, A_c^T (X + D) A_c - (X + D) +
+// Q + K^T R K = 0, and since A_c^T X A_c + K^T R K - X + Q = R(X) for K = K(X), D solves the Stein
+// equation A_c^T D A_c - D + R(X) = 0. Its solution sum_j (A_c^T)^j R(X) A_c^j by the squared
+// Smith iteration D <- D + M^T D M, M <- M^2 (M = A_c at first) takes products only and as many
+// steps as the doubling did (both square the closed loop each step). False when it does not
+// settle within `max_steps` (the caller then solves the Stein equation by its Schur form).
+bool newton_hewer_correction_by_smith(const DareEvaluation& e, int max_steps, Eigen::MatrixXd& d,
+                                      Eigen::MatrixXd& m, Eigen::MatrixXd& dm,
+                                      Eigen::MatrixXd& scratch) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  d = e.residual;
+  m = e.closed_loop;
+  for (int step = 0; step < max_steps; ++step) {
+    detail::gemm('N', 'N', 1.0, d, m, 0.0, dm);
+    detail::gemm('T', 'N', 1.0, m, dm, 0.0, scratch);  // M^T D M
+    d += scratch;
+    symmetrise(d);
+    if (!d.allFinite())
+      return false;
+    if (scratch.norm() <= eps * d.norm())
+      return true;
+    detail::gemm('N', 'N', 1.0, m, m, 0.0, scratch);
+    m.swap(scratch);
+  }
+  return false;
+}
+
+// Newton-Hewer refinement while the relative residual is above the threshold and keeps falling;
+// each step takes the correction from the squared Smith iteration and, when that fails or does
+// not lower the residual, X+ from a Schur-form solve of A_c^T X+ A_c - X+ + Q + K^T R K = 0.
+// On return `e` holds the evaluation of the final x (its residual, gain and closed loop).
+void refine_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                 const Eigen::MatrixXd& r, const RiccatiOptions& options, Eigen::MatrixXd& x,
+                 DareEvaluation& e, int& steps) {
+  e.evaluate(a, b, q, r, x);
+  DareEvaluation candidate_e;
+  Eigen::MatrixXd candidate, d, m, dm, scratch;
+  const int smith_steps = std::max(options.max_doubling_steps, 1);
+  for (int step = 0; step < options.max_newton_steps && e.relative > options.refinement_threshold;
+       ++step) {
+    bool improved = false;
+    for (const bool by_smith : {true, false}) {
+      if (by_smith) {
+        if (!newton_hewer_correction_by_smith(e, smith_steps, d, m, dm, scratch))
+          continue;
+        candidate = x + d;
+      } else {
+        const LyapunovResult s =
+            solve_discrete_lyapunov(e.closed_loop, symmetric_part(q + e.k.transpose() * r * e.k));
+        if (!s.ok())
+          break;
+        candidate = s.x;
+      }
+      candidate_e.evaluate(a, b, q, r, candidate);
+      if (candidate_e.relative < e.relative) {
+        x.swap(candidate);
+        std::swap(e, candidate_e);
+        improved = true;
+        break;
+      }
+    }
+    if (!improved)
       break;
-    const double candidate_residual = dare_residual(a, b, q, r, s.x);
-    if (!(candidate_residual < residual))
-      break;
-    x = s.x;
-    residual = candidate_residual;
     steps = step + 1;
   }
-  return residual;
+}
+
+// Spectral radius of the closed loop from its eigenvalues (NaN when they could not be computed).
+double spectral_radius(const Eigen::MatrixXd& m) {
+  return largest(eigenvalues(m), [](const auto& lambda) { return std::abs(lambda); });
 }
 
 // A doubling solution is kept when it is finite, stabilises A - B K (checked on the eigenvalues,
@@ -500,8 +619,10 @@ RiccatiResult dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
     return result;
   }
   Eigen::MatrixXd x = std::move(d.x);
-  const double residual = refine_dare(a, b, q, r, options, x, result.newton_steps);
-  result.closed_loop_abscissa = dare_closed_loop_radius(a, b, r, x);
+  DareEvaluation e;
+  refine_dare(a, b, q, r, options, x, e, result.newton_steps);
+  const double residual = e.relative;
+  result.closed_loop_abscissa = spectral_radius(e.closed_loop);
   if (!(result.closed_loop_abscissa < 1.0 - options.boundary_tolerance) ||
       !(residual <= kDoublingAcceptedResidual)) {
     char why[160];
@@ -563,17 +684,21 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
         " of) the unit circle: no stabilising solution (is (A, B) stabilisable and (Q, A) "
         "detectable?)");
   }
-  Eigen::MatrixXd x;
-  if (!solution_from_basis(vsr.leftCols(n), n, x)) {
+  Eigen::MatrixXd x(n, n), lu(n, n);
+  std::vector<int> pivots(static_cast<std::size_t>(2 * n));
+  if (!solution_from_basis(vsr.data(), n, lu.data(), pivots.data(), pivots.data() + n, work.data(),
+                           x)) {
     return no_stabilising_solution(
         "the stable deflating subspace has a singular upper block: no stabilising solution");
   }
   const Eigen::MatrixXd schur_solution = x;
-  const double residual = refine_dare(a, b, q, r, options, x, result.newton_steps);
+  DareEvaluation e;
+  refine_dare(a, b, q, r, options, x, e, result.newton_steps);
+  const double residual = e.relative;
   // As for the CARE: the stable pencil eigenvalues are those of A - B K for the Schur solution.
   result.closed_loop_abscissa = 0.0;
   if ((x - schur_solution).norm() > kUnmovedSolution * x.norm()) {
-    result.closed_loop_abscissa = dare_closed_loop_radius(a, b, r, x);
+    result.closed_loop_abscissa = spectral_radius(e.closed_loop);
   } else {
     for (int i = 0; i < n; ++i)
       result.closed_loop_abscissa =
@@ -594,10 +719,11 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options) {
   RiccatiResult result;
-  result.reason = check_inputs(a, &b, &r, q);
+  Eigen::LLT<Eigen::MatrixXd> r_factor;
+  result.reason = check_inputs(a, &b, &r, q, &r_factor);
   if (!result.reason.empty())
     return result;
-  const Eigen::MatrixXd g = symmetric_part(b * r.llt().solve(b.transpose()));
+  const Eigen::MatrixXd g = control_weight(b, r_factor);
   int doubling_steps = 0;
   std::string doubling_failure;
   if (options.dare_method != DareMethod::kGeneralisedSchur) {
@@ -609,8 +735,12 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   }
   result = dare_by_generalised_schur(a, b, q, r, g, options);
   result.doubling_steps = doubling_steps;
-  if (!result.ok() && !doubling_failure.empty())
-    result.reason += " (doubling: " + doubling_failure + ")";
+  if (!doubling_failure.empty()) {
+    if (result.ok())
+      result.fallback = "QZ after doubling: " + doubling_failure;
+    else
+      result.reason += " (doubling: " + doubling_failure + ")";
+  }
   return result;
 }
 

@@ -181,6 +181,7 @@ TEST(Dare, DoublingAgreesWithTheGeneralisedSchurMethod) {
     EXPECT_EQ(x_sda.method, RiccatiMethod::kDoubling);
     EXPECT_EQ(x_qz.method, RiccatiMethod::kGeneralisedSchur);
     EXPECT_GT(x_sda.doubling_steps, 0);
+    EXPECT_TRUE(x_sda.fallback.empty() && x_qz.fallback.empty()) << x_sda.fallback;
     EXPECT_LT((x_sda.x - x_qz.x).norm(), 1e-12 * x_qz.x.norm()) << n;
     EXPECT_LT(dare_residual(a, b, q, rr, x_sda.x), 1e-14) << n;
     EXPECT_NEAR(x_sda.closed_loop_abscissa, x_qz.closed_loop_abscissa, 1e-10) << n;
@@ -214,6 +215,7 @@ TEST(Dare, FallsBackToQzWhenDoublingStops) {
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.method, RiccatiMethod::kGeneralisedSchur);
   EXPECT_EQ(r.doubling_steps, 1);
+  EXPECT_NE(r.fallback.find("did not converge"), std::string::npos) << r.fallback;
   EXPECT_LT(dare_residual(a, b, q, rr, r.x), 1e-14);
   // Doubling alone reports that it stopped instead of returning its unconverged iterate.
   one_step.dare_method = DareMethod::kDoubling;

@@ -10,6 +10,7 @@
 
 #include "afc/io/atomic_file.hpp"
 #include "afc/io/frozen_file.hpp"
+#include "commands.hpp"
 #include "integration/test_support.hpp"
 
 namespace afc {
@@ -47,6 +48,42 @@ TEST(ExampleReplay, SimulateReproducesTheTunedCaseZeroCostExactly) {
   const double tuned_case0 = frozen.at("provenance").at("tuned_case_costs").at(0).get<double>();
   // 17 significant digits are printed, so the replay's cost reads back as the same double.
   EXPECT_EQ(printed_cost(r.out), tuned_case0);
+
+  // Every metric of the run is printed, with the value design::simulate computes for the same
+  // replay in this process; hybrid_petri_fnn has a state estimate, so the observer error too.
+  const cli::Replay replay = cli::replay_frozen_file(params.string(), false);
+  const design::Metrics& m = replay.result.metrics;
+  ASSERT_GT(m.observer_samples, 0);
+  EXPECT_GT(m.max_observer_error, 0.0);
+  const struct {
+    const char* name;
+    double value;
+  } printed[] = {{"ise", m.ise},
+                 {"iae", m.iae},
+                 {"itae", m.itae},
+                 {"rms_error", m.rms_error},
+                 {"max_error_after_transient", m.max_error_after_transient},
+                 {"max_abs_u", m.max_abs_u},
+                 {"control_energy", m.control_energy},
+                 {"rms_u", m.rms_u},
+                 {"u_total_variation", m.u_total_variation},
+                 {"simulated_time", m.simulated_time},
+                 {"controller_samples", static_cast<double>(m.controller_samples)},
+                 {"fault_samples", static_cast<double>(m.fault_samples)},
+                 {"gain_floor_samples", static_cast<double>(m.gain_floor_samples)},
+                 {"saturated_samples", static_cast<double>(m.saturated_samples)},
+                 {"saturation_fraction", m.saturation_fraction},
+                 {"observer_samples", static_cast<double>(m.observer_samples)},
+                 {"max_observer_error", m.max_observer_error},
+                 {"rms_observer_error", m.rms_observer_error}};
+  for (const auto& metric : printed) {
+    std::smatch found;
+    ASSERT_TRUE(std::regex_search(
+        r.out, found, std::regex(std::string("\\n  ") + metric.name + ": ([-+0-9.eEinfa]+)\\n")))
+        << metric.name << " not in\n"
+        << r.out;
+    EXPECT_EQ(std::strtod(found[1].str().c_str(), nullptr), metric.value) << metric.name;
+  }
 }
 
 TEST(ExampleReplay, ValuesThatDoNotGiveTheFilesControllerAreRefused) {
@@ -80,6 +117,9 @@ TEST(ExampleReplay, DesignedFileOfAnotherSchemeReplays) {
   const double max_u = std::strtod(m[1].str().c_str(), nullptr);
   EXPECT_LE(max_u, 150.0);
   EXPECT_GT(max_u, 149.0);
+  // mimo_regularised_fuzzy has no state estimate: no observer error is printed.
+  EXPECT_EQ(r.out.find("observer"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  saturation_fraction: "), std::string::npos) << r.out;
 }
 
 TEST(ReportCommand, RedrawsTheReportOfATuneDirectoryAndRefusesOtherDirectories) {

@@ -72,6 +72,41 @@ TEST(SolveCommand, SolvesEachEquation) {
               1e-14);
 }
 
+TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
+  const nlohmann::json lyap = nlohmann::json::parse(
+      solve("lyap", R"({"A": [[0, 1], [-100, -20]], "Q": [[1, 0], [0, 1]]})").out);
+  EXPECT_EQ(lyap["method"], "bartels-stewart");
+  EXPECT_TRUE(lyap["fallback"].is_null());
+
+  // The CARE's method names the Newton refinement exactly when steps were kept.
+  const nlohmann::json care = nlohmann::json::parse(
+      solve("care",
+            R"({"A": [[0, 1], [-100, -20]], "B": [[0], [1]], "Q": [[1, 0], [0, 1]], "R": [[1]]})")
+          .out);
+  EXPECT_EQ(care["method"], care["newton_steps"].get<int>() > 0 ? "schur+newton" : "schur");
+  EXPECT_FALSE(care.contains("doubling_steps"));
+
+  // x^2 - x - 1 = 0 by doubling (A = B = Q = R = 1).
+  const nlohmann::json dare = nlohmann::json::parse(
+      solve("dare", R"({"A": [[1]], "B": [[1]], "Q": [[1]], "R": [[1]]})").out);
+  EXPECT_EQ(dare["method"], dare["newton_steps"].get<int>() > 0 ? "doubling+newton" : "doubling");
+  EXPECT_GT(dare["doubling_steps"].get<int>(), 0);
+  EXPECT_TRUE(dare["fallback"].is_null());
+
+  // A = 3, B = R = 1, Q = -1: W_0 = I + G Q = 0, so doubling stops at its first step and QZ
+  // solves 8 x - 1 - 9 x^2 / (1 + x) = 0, i.e. x^2 - 7 x + 1 = 0; the stabilising root is
+  // (7 + 3 sqrt 5) / 2 (closed loop 3 / (1 + x) = 0.38; the other root gives 2.6).
+  const Outcome fallback = solve("dare", R"({"A": [[3]], "B": [[1]], "Q": [[-1]], "R": [[1]]})");
+  ASSERT_EQ(fallback.code, 0) << fallback.err;
+  const nlohmann::json qz = nlohmann::json::parse(fallback.out);
+  EXPECT_EQ(qz["method"].get<std::string>().substr(0, 2), "qz");
+  EXPECT_EQ(qz["doubling_steps"], 1);
+  EXPECT_NE(qz["fallback"].get<std::string>().find("singular"), std::string::npos) << qz;
+  EXPECT_NEAR(qz["X"][0][0].get<double>(), (7 + 3 * std::sqrt(5.0)) / 2, 1e-13);
+  EXPECT_NEAR(qz["closed_loop_abscissa"].get<double>(), 3 / (1 + (7 + 3 * std::sqrt(5.0)) / 2),
+              1e-13);
+}
+
 TEST(SolveCommand, BadInputsAreReportedWithTheField) {
   const struct {
     const char* kind;

@@ -58,6 +58,10 @@ struct RiccatiResult {
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
   int doubling_steps = 0;  ///< DARE: doubling steps taken (also when it fell back to QZ)
+  /// The fallback taken on the way to a solution, empty if none: DARE (kAuto), why doubling was
+  /// abandoned for QZ; CARE, how many Newton steps needed a Lyapunov solve of their own because
+  /// the correction from the Schur form did not lower the residual.
+  std::string fallback;
   bool ok() const { return status == RiccatiStatus::kOk; }
 };
 
