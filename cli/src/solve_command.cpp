@@ -43,14 +43,15 @@ std::string riccati_method(const design::RiccatiResult& r) {
 }
 
 nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation, bool discrete) {
-  nlohmann::json j = {{"equation", equation},
-                      {"status", "ok"},
-                      {"method", riccati_method(r)},
-                      {"fallback", r.fallback.empty() ? nlohmann::json() : r.fallback},
-                      {"X", io::to_json_rows(r.x)},
-                      {"relative_residual", r.relative_residual},
-                      {"closed_loop_abscissa", r.closed_loop_abscissa},
-                      {"newton_steps", r.newton_steps}};
+  nlohmann::json j = {
+      {"equation", equation},
+      {"status", "ok"},
+      {"method", riccati_method(r)},
+      {"fallback", r.fallback.empty() ? nlohmann::json() : nlohmann::json(r.fallback)},
+      {"X", io::to_json_rows(r.x)},
+      {"relative_residual", r.relative_residual},
+      {"closed_loop_abscissa", r.closed_loop_abscissa},
+      {"newton_steps", r.newton_steps}};
   if (discrete)
     j["doubling_steps"] = r.doubling_steps;
   if (!r.reason.empty())  // a solved problem's reason is a warning (CARE: near-axis spectrum)
