@@ -32,9 +32,15 @@ void symmetrise(Eigen::MatrixXd& m) {
 constexpr double kSingularW = 1e-12;
 // ||A_k||_F above this: the iterates diverge (A - B K cannot be made stable by this H_k).
 constexpr double kDivergedA = 1e150;
-// Up to this order Eigen's in-place LU is used: LAPACK's per-call overhead (dgetrf, dgecon,
-// dgetrs) is several times the arithmetic of a small factorisation.
+// Up to this order W^{-1} is formed explicitly from Eigen's LU and multiplied: LAPACK's per-call
+// overhead (dgetrf, dgecon, dgetrs) is several times the arithmetic of a small factorisation, and
+// with the inverse at hand the 1-norm condition number is exact and costs two column sums (Eigen's
+// estimator makes up to ten solves, each with a heap-allocated vector).
 constexpr int kEigenLuUpTo = 32;
+
+double one_norm(const Eigen::MatrixXd& m) {
+  return m.cwiseAbs().colwise().sum().maxCoeff();
+}
 
 }  // namespace
 
@@ -45,7 +51,7 @@ DoublingResult solve_dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::Mat
   // Every work array is sized once here; the loop below does not allocate.
   Eigen::MatrixXd ak = a, gk = g, hk = q;
   Eigen::MatrixXd w(n, n), w_inv_a(n, n), w_inv_g(n, n), h_w_inv_a(n, n), update(n, n),
-      a_next(n, n);
+      a_next(n, n), w_inv(n <= kEigenLuUpTo ? n : 0, n <= kEigenLuUpTo ? n : 0);
   std::vector<int> pivots(static_cast<std::size_t>(n)), iwork(static_cast<std::size_t>(n));
   std::vector<double> work(static_cast<std::size_t>(4 * n));
   Eigen::PartialPivLU<Eigen::MatrixXd> small_lu(n <= kEigenLuUpTo ? n : 0);
@@ -58,12 +64,13 @@ DoublingResult solve_dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::Mat
     gemm('N', 'N', n, n, n, 1.0, gk.data(), n, hk.data(), n, 1.0, w.data(), n);
     if (n <= kEigenLuUpTo) {
       small_lu.compute(w);
-      if (!(small_lu.rcond() >= kSingularW)) {
+      w_inv = small_lu.inverse();
+      if (!(1.0 / (one_norm(w) * one_norm(w_inv)) >= kSingularW)) {
         result.reason = "I + G_k H_k is numerically singular at doubling step " + std::to_string(k);
         return result;
       }
-      w_inv_a.noalias() = small_lu.solve(ak);
-      w_inv_g.noalias() = small_lu.solve(gk);
+      w_inv_a.noalias() = w_inv * ak;
+      w_inv_g.noalias() = w_inv * gk;
     } else {
       const double w_norm = w.cwiseAbs().colwise().sum().maxCoeff();
       dgetrf_(&n, &n, w.data(), &n, pivots.data(), &info);
