@@ -32,11 +32,15 @@ void symmetrise(Eigen::MatrixXd& m) {
 constexpr double kSingularW = 1e-12;
 // ||A_k||_F above this: the iterates diverge (A - B K cannot be made stable by this H_k).
 constexpr double kDivergedA = 1e150;
-// Up to this order W^{-1} is formed explicitly from Eigen's LU and multiplied: LAPACK's per-call
-// overhead (dgetrf, dgecon, dgetrs) is several times the arithmetic of a small factorisation, and
-// with the inverse at hand the 1-norm condition number is exact and costs two column sums (Eigen's
-// estimator makes up to ten solves, each with a heap-allocated vector).
+// Up to this order Eigen's in-place LU is used: LAPACK's per-call overhead (dgetrf, dgecon,
+// dgetrs) is several times the arithmetic of a small factorisation. Its condition is screened by
+// the ratio of the smallest to the largest pivot (free once the LU is there; Eigen's estimator
+// makes up to ten solves with a heap-allocated vector each): only when the ratio is below
+// kSuspectPivotRatio is the exact 1-norm condition number computed, from W^{-1}. A W that is
+// ill-conditioned with unsuspicious pivots is not caught here; the caller's verification of the
+// solution (relative residual, stabilising closed loop) then sends the problem to QZ.
 constexpr int kEigenLuUpTo = 32;
+constexpr double kSuspectPivotRatio = 1e-8;
 
 double one_norm(const Eigen::MatrixXd& m) {
   return m.cwiseAbs().colwise().sum().maxCoeff();
@@ -51,7 +55,7 @@ DoublingResult solve_dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::Mat
   // Every work array is sized once here; the loop below does not allocate.
   Eigen::MatrixXd ak = a, gk = g, hk = q;
   Eigen::MatrixXd w(n, n), w_inv_a(n, n), w_inv_g(n, n), h_w_inv_a(n, n), update(n, n),
-      a_next(n, n), w_inv(n <= kEigenLuUpTo ? n : 0, n <= kEigenLuUpTo ? n : 0);
+      a_next(n, n), w_inv;
   std::vector<int> pivots(static_cast<std::size_t>(n)), iwork(static_cast<std::size_t>(n));
   std::vector<double> work(static_cast<std::size_t>(4 * n));
   Eigen::PartialPivLU<Eigen::MatrixXd> small_lu(n <= kEigenLuUpTo ? n : 0);
@@ -64,13 +68,19 @@ DoublingResult solve_dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::Mat
     gemm('N', 'N', n, n, n, 1.0, gk.data(), n, hk.data(), n, 1.0, w.data(), n);
     if (n <= kEigenLuUpTo) {
       small_lu.compute(w);
-      w_inv = small_lu.inverse();
-      if (!(1.0 / (one_norm(w) * one_norm(w_inv)) >= kSingularW)) {
+      const auto pivots_abs = small_lu.matrixLU().diagonal().cwiseAbs();
+      const double pivot_ratio = pivots_abs.minCoeff() / pivots_abs.maxCoeff();
+      bool singular = !(pivot_ratio >= kSingularW);
+      if (!singular && pivot_ratio < kSuspectPivotRatio) {
+        w_inv = small_lu.inverse();
+        singular = !(1.0 / (one_norm(w) * one_norm(w_inv)) >= kSingularW);
+      }
+      if (singular) {
         result.reason = "I + G_k H_k is numerically singular at doubling step " + std::to_string(k);
         return result;
       }
-      w_inv_a.noalias() = w_inv * ak;
-      w_inv_g.noalias() = w_inv * gk;
+      w_inv_a.noalias() = small_lu.solve(ak);
+      w_inv_g.noalias() = small_lu.solve(gk);
     } else {
       const double w_norm = w.cwiseAbs().colwise().sum().maxCoeff();
       dgetrf_(&n, &n, w.data(), &n, pivots.data(), &info);

@@ -1,6 +1,7 @@
 #include "afc/design/riccati.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -125,31 +126,77 @@ RiccatiResult no_stabilising_solution(std::string reason) {
   return r;
 }
 
+// Up to this order the LU factors of Y1 are Eigen's, with the exact 1-norm condition number from
+// Y1^{-1}: at these orders LAPACK's dgecon (scaled triangular solves, dlamch queries) costs more
+// than the factorisation, and OpenBLAS's dgetrs takes a mutex-guarded buffer on every call.
+constexpr int kSmallBasis = 16;
+// Y1 with a reciprocal condition number below this is treated as singular.
+constexpr double kSingularBasis = 1e-14;
+
+// LU factors of Y1 (partial pivoting), kept by the CARE for its Newton steps: Eigen's up to
+// kSmallBasis, LAPACK dgetrf / dgecon (1-norm estimate) / dgetrs on the caller's storage above.
+class BasisFactor {
+ public:
+  /// `lu` (n x n), `pivots` and `iwork` (n) and `work` (4 n) are used only above kSmallBasis.
+  BasisFactor(int n, double* lu, int* pivots, int* iwork, double* work)
+      : n_(n), lu_(lu), pivots_(pivots), iwork_(iwork), work_(work) {}
+
+  /// Factorises the n x n block Y1 (leading dimension ld); false when it is singular or its
+  /// reciprocal 1-norm condition number is below kSingularBasis.
+  bool factorise(const double* y1, int ld) {
+    using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+    const ConstBlock block(y1, n_, n_, Eigen::OuterStride<>(ld));
+    const double y1_norm = block.cwiseAbs().colwise().sum().maxCoeff();
+    if (n_ <= kSmallBasis) {
+      small_.compute(block);
+      const Eigen::MatrixXd inverse = small_.inverse();
+      const double rcond = 1.0 / (y1_norm * inverse.cwiseAbs().colwise().sum().maxCoeff());
+      return rcond >= kSingularBasis;
+    }
+    Eigen::Map<Eigen::MatrixXd>(lu_, n_, n_) = block;
+    int info = 0;
+    dgetrf_(&n_, &n_, lu_, &n_, pivots_, &info);
+    if (info != 0)
+      return false;
+    double rcond = 0.0;
+    dgecon_("1", &n_, lu_, &n_, &y1_norm, &rcond, work_, iwork_, &info, 1);
+    return info == 0 && rcond >= kSingularBasis;
+  }
+
+  /// M <- Y1^{-T} M for an n x n M; `scratch` keeps its storage between calls.
+  bool solve_transposed(Eigen::MatrixXd& m, Eigen::MatrixXd& scratch) const {
+    if (n_ <= kSmallBasis) {
+      scratch.noalias() = small_.transpose().solve(m);
+      m.swap(scratch);
+      return true;
+    }
+    int info = 0;
+    dgetrs_("T", &n_, &n_, lu_, &n_, pivots_, m.data(), &n_, &info, 1);
+    return info == 0;
+  }
+
+ private:
+  int n_;
+  double* lu_;
+  int* pivots_;
+  int* iwork_;
+  double* work_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> small_;
+};
+
 // X = Y2 Y1^{-1} from an n-dimensional invariant (or deflating) subspace basis [Y1; Y2], the
-// first n columns of a 2n x 2n column-major array with leading dimension 2n (LAPACK LU of Y1
-// with partial pivoting; X^T = Y1^{-T} Y2^T). Fails when the 1-norm condition estimate of Y1 is
-// below 1e-14. The caller's storage receives the LU factors of Y1 (`lu`, n x n, and `pivots`),
-// which the CARE's Newton steps reuse; `iwork` (n) and `work` (4 n) are scratch.
-bool solution_from_basis(const double* basis, int n, double* lu, int* pivots, int* iwork,
-                         double* work, Eigen::MatrixXd& x) {
+// first n columns of a 2n x 2n column-major array with leading dimension 2n (LU of Y1 with
+// partial pivoting; X^T = Y1^{-T} Y2^T). Fails when Y1 is singular or ill-conditioned (see
+// BasisFactor); `factor` keeps the LU factors of Y1.
+bool solution_from_basis(const double* basis, int n, BasisFactor& factor, Eigen::MatrixXd& x,
+                         Eigen::MatrixXd& scratch) {
   const int ld = 2 * n;
-  using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
-  const ConstBlock y1(basis, n, n, Eigen::OuterStride<>(ld)),
-      y2(basis + n, n, n, Eigen::OuterStride<>(ld));
-  Eigen::Map<Eigen::MatrixXd> factor(lu, n, n);
-  factor = y1;
-  const double y1_norm = factor.cwiseAbs().colwise().sum().maxCoeff();
-  int info = 0;
-  dgetrf_(&n, &n, lu, &n, pivots, &info);
-  if (info != 0)
+  if (!factor.factorise(basis, ld))
     return false;
-  double rcond = 0.0;
-  dgecon_("1", &n, lu, &n, &y1_norm, &rcond, work, iwork, &info, 1);
-  if (info != 0 || !(rcond >= 1e-14))
-    return false;
-  x = y2.transpose();  // X^T after the solve; its symmetric part is X's
-  dgetrs_("T", &n, &n, lu, &n, pivots, x.data(), &n, &info, 1);
-  if (info != 0)
+  x = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(basis + n, n, n,
+                                                                 Eigen::OuterStride<>(ld))
+          .transpose();  // X^T after the solve; its symmetric part is X's
+  if (!factor.solve_transposed(x, scratch))
     return false;
   symmetrise(x);
   return x.allFinite();
@@ -161,10 +208,10 @@ bool solution_from_basis(const double* basis, int n, double* lu, int* pivots, in
 // U11^{-1} with T11^T M + M T11 = -U11^T R(X) U11 (quasi-triangular, Bartels-Stewart's back
 // substitution only). After a correction the identity holds only to first order, which makes
 // this an inexact Newton step; the caller keeps a step only when the residual falls. `u11` is
-// the leading n x n block of the Schur vectors (leading dimension 2 n), `lu`/`pivots` the LU
-// factors of it; `scratch` is work of the caller's that keeps its size between calls.
-bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11, const double* lu,
-                                const int* pivots, const Eigen::MatrixXd& rx,
+// the leading n x n block of the Schur vectors (leading dimension 2 n) and `factor` its LU
+// factors; `scratch` is work of the caller's that keeps its size between calls.
+bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11,
+                                const BasisFactor& factor, const Eigen::MatrixXd& rx,
                                 Eigen::MatrixXd& scratch, Eigen::MatrixXd& correction) {
   const int n = static_cast<int>(t11.rows()), ld = 2 * n;
   scratch.resize(n, n);
@@ -172,15 +219,11 @@ bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11, c
   detail::gemm('N', 'N', n, n, n, -1.0, rx.data(), n, u11, ld, 0.0, scratch.data(), n);
   detail::gemm('T', 'N', n, n, n, 1.0, u11, ld, scratch.data(), n, 0.0, correction.data(), n);
   detail::solve_quasi_triangular_lyapunov(t11, correction);
-  int info = 0;
-  dgetrs_("T", &n, &n, lu, &n, pivots, correction.data(), &n, &info, 1);
-  if (info != 0)
+  if (!factor.solve_transposed(correction, scratch))
     return false;
-  scratch = correction.transpose();
-  dgetrs_("T", &n, &n, lu, &n, pivots, scratch.data(), &n, &info, 1);
-  if (info != 0)
+  correction.transposeInPlace();
+  if (!factor.solve_transposed(correction, scratch))
     return false;
-  correction.swap(scratch);
   symmetrise(correction);
   return correction.allFinite();
 }
@@ -331,8 +374,9 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
         "detectable?)");
   }
   const bool near_axis = closest <= options.boundary_tolerance * h_norm;
-  Eigen::MatrixXd x(n, n);
-  if (!solution_from_basis(vs, n, y1_lu, pivots, iwork, work, x)) {
+  Eigen::MatrixXd x(n, n), scratch;
+  BasisFactor factor(n, y1_lu, pivots, iwork, work);
+  if (!solution_from_basis(vs, n, factor, x, scratch)) {
     return no_stabilising_solution(
         "the stable invariant subspace has a singular upper block: no stabilising solution");
   }
@@ -354,7 +398,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   // An upper bound on ||X - X_schur||_F: the sum of the accepted corrections' norms.
   double moved = 0.0;
   int exact_steps = 0;
-  Eigen::MatrixXd closed_loop, gn, v, dn, candidate, scratch, t11;
+  Eigen::MatrixXd closed_loop, gn, v, dn, candidate, t11;
   for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
        ++step) {
     if (step == 0)
@@ -362,7 +406,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
     bool improved = false;
     for (const bool from_schur : {true, false}) {
       if (from_schur) {
-        if (!care_correction_from_schur(t11, vs, y1_lu, pivots, rx, scratch, dn))
+        if (!care_correction_from_schur(t11, vs, factor, rx, scratch, dn))
           continue;
       } else {
         closed_loop = a;
@@ -684,10 +728,10 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
         " of) the unit circle: no stabilising solution (is (A, B) stabilisable and (Q, A) "
         "detectable?)");
   }
-  Eigen::MatrixXd x(n, n), lu(n, n);
+  Eigen::MatrixXd x(n, n), lu(n, n), scratch;
   std::vector<int> pivots(static_cast<std::size_t>(2 * n));
-  if (!solution_from_basis(vsr.data(), n, lu.data(), pivots.data(), pivots.data() + n, work.data(),
-                           x)) {
+  BasisFactor factor(n, lu.data(), pivots.data(), pivots.data() + n, work.data());
+  if (!solution_from_basis(vsr.data(), n, factor, x, scratch)) {
     return no_stabilising_solution(
         "the stable deflating subspace has a singular upper block: no stabilising solution");
   }
