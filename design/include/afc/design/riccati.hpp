@@ -79,7 +79,10 @@ RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 /// its eigenvalues); if it breaks down, does not converge or its solution fails the checks, the
 /// generalised Schur form of the symplectic pencil [A 0; -Q I] - lambda [I G; 0 A^T] (LAPACK
 /// dgges, eigenvalues inside the unit circle first). Either is followed by Newton-Hewer
-/// refinement while the residual is above `refinement_threshold`. `method` says which ran.
+/// refinement while the residual is above `refinement_threshold` (each step's Stein equation
+/// A_c^T D A_c - D + R(X) = 0 by the squared Smith iteration, products only, or by its Schur form
+/// when that does not settle or does not lower the residual). `method` says which ran and
+/// `fallback` why doubling was abandoned, if it was.
 RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});
