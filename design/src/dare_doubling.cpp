@@ -49,9 +49,10 @@ double one_norm(const Eigen::MatrixXd& m) {
 }
 
 // Up to this order the whole step runs on plain loops (LU, solves, products): for a 2 x 2 to
-// 8 x 8 W the dispatch, blocking and packing of the general routines cost several times the
-// arithmetic (a DAREX 2.1 doubling step took 6k instructions at n = 2).
-constexpr int kTinyOrder = 8;
+// 4 x 4 W the dispatch, blocking and packing of the general routines cost several times the
+// arithmetic (a DAREX 2.1 doubling step took 6k instructions at n = 2, 2k after); at n = 6 the
+// loops were already slower than Eigen's LU and products.
+constexpr int kTinyOrder = 4;
 
 // C = op(A) op(B) + beta C for n x n column-major arrays (op(M) = M^T when its flag is set),
 // beta 0 or 1; C must not alias A or B. Column updates (axpy) when A is not transposed, dot
@@ -146,16 +147,8 @@ void fixed_order(int n, const F& f) {
       return f(std::integral_constant<int, 2>());
     case 3:
       return f(std::integral_constant<int, 3>());
-    case 4:
-      return f(std::integral_constant<int, 4>());
-    case 5:
-      return f(std::integral_constant<int, 5>());
-    case 6:
-      return f(std::integral_constant<int, 6>());
-    case 7:
-      return f(std::integral_constant<int, 7>());
     default:
-      return f(std::integral_constant<int, 8>());
+      return f(std::integral_constant<int, 4>());
   }
 }
 

@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "blas.hpp"
@@ -320,16 +321,18 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   // orders where a CARE takes microseconds, a dozen separate allocations are a visible part of it.
   int sdim = 0, info = 0, lwork = small_workspace(m);
   const std::size_t mm = static_cast<std::size_t>(m) * m, nn = static_cast<std::size_t>(n) * n;
-  std::vector<double> doubles(2 * mm + 2 * static_cast<std::size_t>(m) + nn +
-                              static_cast<std::size_t>(lwork));
-  std::vector<int> ints(static_cast<std::size_t>(m + 2 * n));
-  double* const h_data = doubles.data();
+  // Not value-initialised: every entry is written before it is read (zeroing them was 3 % of a
+  // 2 x 2 CARE).
+  const std::unique_ptr<double[]> doubles(
+      new double[2 * mm + 2 * static_cast<std::size_t>(m) + nn + static_cast<std::size_t>(lwork)]);
+  const std::unique_ptr<int[]> ints(new int[static_cast<std::size_t>(m + 2 * n)]);
+  double* const h_data = doubles.get();
   double* const vs = h_data + mm;
   double* const wr = vs + mm;
   double* const wi = wr + m;
   double* const y1_lu = wi + m;
   double* work = y1_lu + nn;
-  int* const bwork = ints.data();
+  int* const bwork = ints.get();
   int* const pivots = bwork + m;
   int* const iwork = pivots + n;
 
