@@ -166,7 +166,8 @@ TEST(Care, SchurFormNewtonStepOnlyLowersTheResidual) {
 }
 
 TEST(Dare, DoublingAgreesWithTheGeneralisedSchurMethod) {
-  for (int n : {2, 10, 40}) {
+  // n = 1..4 run the fixed-order loops, 6 and 10 Eigen's LU, 40 LAPACK's.
+  for (int n : {1, 2, 3, 4, 6, 10, 40}) {
     std::mt19937 rng(static_cast<unsigned>(200 + n));
     const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.2 / std::sqrt(n)),
                           b = test::random_matrix(n, 3, rng), c = test::random_matrix(n, n, rng);
@@ -185,6 +186,27 @@ TEST(Dare, DoublingAgreesWithTheGeneralisedSchurMethod) {
     EXPECT_LT((x_sda.x - x_qz.x).norm(), 1e-12 * x_qz.x.norm()) << n;
     EXPECT_LT(dare_residual(a, b, q, rr, x_sda.x), 1e-14) << n;
     EXPECT_NEAR(x_sda.closed_loop_abscissa, x_qz.closed_loop_abscissa, 1e-10) << n;
+  }
+}
+
+TEST(Dare, RefinementToTheEndKeepsTheSolution) {
+  // refinement_threshold = 0: Newton-Hewer steps (Stein equation by squared Smith, Schur form as
+  // fallback) run while the residual falls; X stays the stabilising solution QZ finds.
+  for (int n : {2, 5}) {
+    std::mt19937 rng(static_cast<unsigned>(300 + n));
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.1 / std::sqrt(n)),
+                          b = test::random_matrix(n, 2, rng);
+    const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n), rr = Eigen::Matrix2d::Identity();
+    RiccatiOptions always, qz;
+    always.refinement_threshold = 0.0;
+    qz.dare_method = DareMethod::kGeneralisedSchur;
+    const RiccatiResult refined = solve_dare(a, b, q, rr, always),
+                        reference = solve_dare(a, b, q, rr, qz);
+    ASSERT_TRUE(refined.ok() && reference.ok()) << refined.reason << reference.reason;
+    EXPECT_LT(refined.relative_residual, 1e-15) << n;
+    EXPECT_NEAR(refined.relative_residual, dare_residual(a, b, q, rr, refined.x), 1e-30) << n;
+    EXPECT_LT((refined.x - reference.x).norm(), 1e-12 * reference.x.norm()) << n;
+    EXPECT_LT(refined.closed_loop_abscissa, 1.0);
   }
 }
 
