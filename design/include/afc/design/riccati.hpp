@@ -52,8 +52,9 @@ struct RiccatiResult {
   /// CARE: max Re lambda(A - G X) (< 0); DARE: spectral radius of A - B K (< 1). Read off the
   /// stable eigenvalues of the ordered Schur form (they are the closed-loop eigenvalues of the
   /// Schur solution); computed from A - G X (A - B K) itself when the Newton steps moved X by
-  /// more than 1e-8 relative or (CARE) the spectrum is near the imaginary axis, and always for a
-  /// DARE solved by doubling.
+  /// more than 1e-8 relative (CARE: the sum of the accepted corrections' norms, a bound on the
+  /// move) or (CARE) the spectrum is near the imaginary axis, and always for a DARE solved by
+  /// doubling.
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
