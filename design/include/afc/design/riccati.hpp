@@ -52,12 +52,17 @@ struct RiccatiResult {
   /// CARE: max Re lambda(A - G X) (< 0); DARE: spectral radius of A - B K (< 1). Read off the
   /// stable eigenvalues of the ordered Schur form (they are the closed-loop eigenvalues of the
   /// Schur solution); computed from A - G X (A - B K) itself when the Newton steps moved X by
-  /// more than 1e-8 relative or (CARE) the spectrum is near the imaginary axis, and always for a
-  /// DARE solved by doubling.
+  /// more than 1e-8 relative (CARE: the sum of the accepted corrections' norms, a bound on the
+  /// move) or (CARE) the spectrum is near the imaginary axis, and always for a DARE solved by
+  /// doubling.
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
   int doubling_steps = 0;  ///< DARE: doubling steps taken (also when it fell back to QZ)
+  /// The fallback taken on the way to a solution, empty if none: DARE (kAuto), why doubling was
+  /// abandoned for QZ; CARE, how many Newton steps needed a Lyapunov solve of their own because
+  /// the correction from the Schur form did not lower the residual.
+  std::string fallback;
   bool ok() const { return status == RiccatiStatus::kOk; }
 };
 
@@ -75,7 +80,10 @@ RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 /// its eigenvalues); if it breaks down, does not converge or its solution fails the checks, the
 /// generalised Schur form of the symplectic pencil [A 0; -Q I] - lambda [I G; 0 A^T] (LAPACK
 /// dgges, eigenvalues inside the unit circle first). Either is followed by Newton-Hewer
-/// refinement while the residual is above `refinement_threshold`. `method` says which ran.
+/// refinement while the residual is above `refinement_threshold` (each step's Stein equation
+/// A_c^T D A_c - D + R(X) = 0 by the squared Smith iteration, products only, or by its Schur form
+/// when that does not settle or does not lower the residual). `method` says which ran and
+/// `fallback` why doubling was abandoned, if it was.
 RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});
