@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "afc/design/lyapunov.hpp"
+#include "afc/design/sim/psi_tracking_meter.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
 #include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
@@ -281,44 +282,6 @@ io::FrozenFile read_scheme_controller(const JsonField& controller, const design:
 
 namespace {
 
-// hinf_tracking driven by the simulator, measuring e = psi - psi_m at each sample before the step
-// (the reference model then holds psi_m(t_k)); faults and parameter norms pass through.
-class PsiTrackingMeter {
- public:
-  PsiTrackingMeter(runtime::HInfinityTrackingController& controller, double sample_time,
-                   double transient)
-      : controller_(controller), sample_time_(sample_time), transient_(transient) {}
-
-  void step(const double* x, const double* r, double* u) noexcept {
-    const double t = static_cast<double>(samples_) * sample_time_;
-    const double e = x[2] - controller_.reference_model()[0];
-    ise_ += e * e * sample_time_;
-    iae_ += std::abs(e) * sample_time_;
-    itae_ += t * std::abs(e) * sample_time_;
-    if (t >= transient_)
-      after_transient_ = std::max(after_transient_, std::abs(e));
-    ++samples_;
-    controller_.step(x, r, u);
-  }
-  std::uint32_t faults() const { return controller_.faults(); }
-  Eigen::Index parameter_block_count() const { return controller_.parameter_block_count(); }
-  double consequent_norm(Eigen::Index k) const { return controller_.consequent_norm(k); }
-
-  void write_to(design::Metrics& m) const {
-    m.ise = ise_;
-    m.iae = iae_;
-    m.itae = itae_;
-    m.max_error_after_transient = after_transient_;
-    m.rms_error = m.simulated_time > 0.0 ? std::sqrt(ise_ / m.simulated_time) : 0.0;
-  }
-
- private:
-  runtime::HInfinityTrackingController& controller_;
-  double sample_time_, transient_;
-  long samples_ = 0;
-  double ise_ = 0.0, iae_ = 0.0, itae_ = 0.0, after_transient_ = 0.0;
-};
-
 design::SimulationResult run(const runtime::MimoRegularisedFuzzyParams& p,
                              const design::Plant& plant, const design::Scenario& s,
                              const design::SimulationOptions& o) {
@@ -338,7 +301,7 @@ design::SimulationResult run(const runtime::HybridPetriFnnParams& p, const desig
 design::SimulationResult run(const runtime::HInfinityTrackingParams& p, const design::Plant& plant,
                              const design::Scenario& s, const design::SimulationOptions& o) {
   runtime::HInfinityTrackingController controller(p);
-  PsiTrackingMeter meter(controller, p.sample_time, s.transient);
+  design::PsiTrackingMeter meter(controller, p.sample_time, s.transient);
   design::SimulationResult result = design::simulate(plant, meter, s, o);
   meter.write_to(result.metrics);
   return result;

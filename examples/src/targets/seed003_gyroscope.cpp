@@ -26,6 +26,7 @@
 
 #include "afc/design/lyapunov.hpp"
 #include "afc/design/plants/gyroscope.hpp"
+#include "afc/design/sim/psi_tracking_meter.hpp"
 #include "afc/design/sim/simulator.hpp"
 #include "afc/examples/paper_parameters.hpp"
 #include "scenario_set_target.hpp"
@@ -104,44 +105,6 @@ std::vector<TargetCase> gyroscope_cases() {
   return cases;
 }
 
-// The controller as the simulator drives it, measuring e = psi - psi_m at each sample before the
-// step (the reference model then holds psi_m(t_k)); faults and parameter norms pass through.
-class PsiErrorMeter {
- public:
-  PsiErrorMeter(runtime::HInfinityTrackingController& controller, double sample_time)
-      : controller_(controller), sample_time_(sample_time) {}
-
-  void step(const double* x, const double* r, double* u) noexcept {
-    const double t = static_cast<double>(samples_) * sample_time_;
-    const double e = x[2] - controller_.reference_model()[0];
-    ise_ += e * e * sample_time_;
-    iae_ += std::abs(e) * sample_time_;
-    itae_ += t * std::abs(e) * sample_time_;
-    if (t >= kSteadyStateFrom)
-      steady_state_ = std::max(steady_state_, std::abs(e));
-    ++samples_;
-    controller_.step(x, r, u);
-  }
-  std::uint32_t faults() const { return controller_.faults(); }
-  Eigen::Index parameter_block_count() const { return controller_.parameter_block_count(); }
-  double consequent_norm(Eigen::Index k) const { return controller_.consequent_norm(k); }
-
-  // Replaces the tracking figures of `m` by those of psi - psi_m.
-  void write_to(design::Metrics& m) const {
-    m.ise = ise_;
-    m.iae = iae_;
-    m.itae = itae_;
-    m.max_error_after_transient = steady_state_;
-    m.rms_error = m.simulated_time > 0.0 ? std::sqrt(ise_ / m.simulated_time) : 0.0;
-  }
-
- private:
-  runtime::HInfinityTrackingController& controller_;
-  double sample_time_;
-  long samples_ = 0;
-  double ise_ = 0.0, iae_ = 0.0, itae_ = 0.0, steady_state_ = 0.0;
-};
-
 std::vector<double> seed003_paper_values() {
   std::vector<double> v(kCount);
   v[kDoublePole] = 5.0;
@@ -175,8 +138,8 @@ runtime::HInfinityTrackingParams seed003_controller(const std::vector<double>& v
   return p;
 }
 
-// The scheme target with the tracking figures of psi - psi_m (PsiErrorMeter) in place of the
-// simulator's.
+// The scheme target with the tracking figures of psi - psi_m (design::PsiTrackingMeter) in place of
+// the simulator's.
 class GyroscopeTarget final : public ScenarioSetTarget {
  public:
   GyroscopeTarget()
@@ -187,7 +150,7 @@ class GyroscopeTarget final : public ScenarioSetTarget {
   tuning::CaseRun simulate_case(const std::vector<double>& values, const TargetCase& c,
                                 bool record_trace) const override {
     runtime::HInfinityTrackingController controller(seed003_controller(values));
-    PsiErrorMeter meter(controller, kSampleTime);
+    design::PsiTrackingMeter meter(controller, kSampleTime, kSteadyStateFrom);
     design::SimulationOptions o;
     o.record_trace = record_trace;
     tuning::CaseRun run = case_run(design::simulate(*c.plant, meter, c.scenario, o), c.scenario);
