@@ -10,7 +10,9 @@
 #   - the heaviest simulation sweeps are left out (they run in the plain build; here each would
 #     take minutes for code paths the other tests already cover): every corner of each tuning
 #     target's box, the seed-003 target with its 375-weight fuzzy-neural part, the long seed-003
-#     boundedness run, and the seed-000 generic-versus-tuner cost comparison.
+#     boundedness run, the seed-000 generic-versus-tuner cost comparison, and the README's
+#     default tune run through the binary (218 s of the 645 s sanitized ctest on the
+#     2-core machine, the longest test; the shorter tune and replay tests cover its code).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/sanitized-build.sh
@@ -21,7 +23,7 @@ export AFC_SOAK_STEPS=${AFC_SOAK_STEPS:-1000000}
 export OPENBLAS_NUM_THREADS=1
 start=$(date +%s)
 heavy='EveryCornerOfTheBox|seed003_gyroscope|SeedTargets003\.PaperValues|FuzzyNeuralPartStaysBounded'
-heavy+='|GenericCostEqualsTheSeed000TunersCost'
+heavy+='|GenericCostEqualsTheSeed000TunersCost|TuneReplay\.DefaultExampleThroughTheBinaryAsReadmeRunsIt'
 installed='^embed_installed_package$|^custom_plant_installed$'
 ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -E "$installed|$heavy" "$@"
 echo "sanitizers: the ctest suite under ASan + UBSan passed in $(( $(date +%s) - start )) s"

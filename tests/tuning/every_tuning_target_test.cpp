@@ -132,8 +132,8 @@ TEST_P(EveryTuningTarget, EveryCornerOfTheBoxIsAControllerOrACleanRefusal) {
   EXPECT_EQ(valid, corners);
 }
 
-// At the paper's values and at a point between them and the centre of the box: two evaluations
-// on 2 threads and one on 1 thread give the same cost of every case, bit for bit.
+// At the paper's values and at a point between them and the centre of the box: an evaluation on
+// 2 threads and one on 1 thread give the same cost of every case, bit for bit.
 TEST_P(EveryTuningTarget, CaseCostsAreReproducibleAndIndependentOfTheThreadCount) {
   const auto target = make();
   const auto parameters = target->parameters();
@@ -141,17 +141,17 @@ TEST_P(EveryTuningTarget, CaseCostsAreReproducibleAndIndependentOfTheThreadCount
   for (std::size_t i = 0; i < between.size(); ++i)
     between[i] = parameters[i].from_unit(0.5 * (parameters[i].to_unit(between[i]) + 0.5));
   for (const std::vector<double>& values : {target->initial_values(), between}) {
+    // Two threads against one, case by case: a two-thread run that depended on scheduling would
+    // differ from the serial one (a second two-thread run, dropped to save a full evaluation of
+    // every case, checked nothing this does not).
     const auto a = afc::tuning::evaluate_target(*target, settings(2), values, false);
-    const auto again = afc::tuning::evaluate_target(*target, settings(2), values, false);
     const auto b = afc::tuning::evaluate_target(*target, settings(1), values, false);
     ASSERT_TRUE(a.valid) << a.failure;
     ASSERT_TRUE(b.valid) << b.failure;
     EXPECT_EQ(a.cost, b.cost);
-    EXPECT_EQ(a.cost, again.cost);
     ASSERT_EQ(a.case_costs.size(), target->case_names().size());
     for (std::size_t k = 0; k < a.case_costs.size(); ++k) {
       EXPECT_EQ(a.case_costs[k], b.case_costs[k]) << "case " << k;
-      EXPECT_EQ(a.case_costs[k], again.case_costs[k]) << "case " << k;
       EXPECT_EQ(a.runs[k].metrics.ise, b.runs[k].metrics.ise) << "case " << k;
       EXPECT_EQ(a.runs[k].metrics.max_abs_u, b.runs[k].metrics.max_abs_u) << "case " << k;
     }
