@@ -47,9 +47,11 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-// A seed example's tune file (format afc-tune-example): the registered target, staged search.
-int run_example_tune(const std::string& config, const std::string& out, bool plots, bool report,
-                     bool resume) {
+// A target-based tune run (a seed example's tune file, or an afc-tune config of a scheme other
+// than gp_robust_fnn): `tune` writes the directory with the options given; SIGINT/SIGTERM stop it
+// with the best so far written, exit 128 + signal.
+template <typename TuneToDirectory>
+int run_target_tune(bool plots, bool report, bool resume, TuneToDirectory tune) {
   afc::cli::ExampleTuneOptions options;
   options.resume = resume;
   options.plots = plots;
@@ -58,8 +60,7 @@ int run_example_tune(const std::string& config, const std::string& out, bool plo
   if (::isatty(STDERR_FILENO))
     options.progress = &std::cerr;
   install_stop_handlers();
-  const afc::cli::ExampleTuneRun run =
-      afc::cli::tune_example_to_directory(config, out, std::cout, options);
+  const afc::cli::ExampleTuneRun run = tune(options);
   const int signal = g_stop_signal.load();
   if (signal == 0)
     return afc::cli::kExitOk;
@@ -69,26 +70,20 @@ int run_example_tune(const std::string& config, const std::string& out, bool plo
   return 128 + signal;
 }
 
+// A seed example's tune file (format afc-tune-example): the registered target, staged search.
+int run_example_tune(const std::string& config, const std::string& out, bool plots, bool report,
+                     bool resume) {
+  return run_target_tune(plots, report, resume, [&](const afc::cli::ExampleTuneOptions& options) {
+    return afc::cli::tune_example_to_directory(config, out, std::cout, options);
+  });
+}
+
 // An afc-tune config of a scheme frozen as given (scheme_config.hpp): its target, one search.
 int run_scheme_tune(const afc::cli::TuneConfig& config, const std::string& out, bool plots,
                     bool report, bool resume) {
-  afc::cli::ExampleTuneOptions options;
-  options.resume = resume;
-  options.plots = plots;
-  options.report = report;
-  options.stop_requested = &g_stop_requested;
-  if (::isatty(STDERR_FILENO))
-    options.progress = &std::cerr;
-  install_stop_handlers();
-  const afc::cli::ExampleTuneRun run =
-      afc::cli::tune_scheme_config_to_directory(config, out, std::cout, options);
-  const int signal = g_stop_signal.load();
-  if (signal == 0)
-    return afc::cli::kExitOk;
-  std::cout.flush();
-  std::cerr << "afc tune: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-            << "; wrote the best so far to " << run.params_path << "; continue with --resume\n";
-  return 128 + signal;
+  return run_target_tune(plots, report, resume, [&](const afc::cli::ExampleTuneOptions& options) {
+    return afc::cli::tune_scheme_config_to_directory(config, out, std::cout, options);
+  });
 }
 
 int run_tune(const std::string& config, const std::string& out, bool plots, bool report,
