@@ -322,6 +322,15 @@ TuneRun tune_to_directory(const std::string& config_path, const std::string& out
   return run;
 }
 
+nlohmann::json controller_part(const io::FrozenFile& file) {
+  nlohmann::json j = io::to_json(file);
+  return {{"scheme", j["scheme"]},
+          {"sample_time", j["sample_time"]},
+          {"dimensions", j["dimensions"]},
+          {"controller", j["controller"]},
+          {"certificate", j["certificate"]}};
+}
+
 namespace {
 
 // The values a seed example's frozen file was made from: the tuned values afc tune records, or the
@@ -337,16 +346,6 @@ std::vector<double> example_values(const io::FrozenFile& frozen, const tuning::T
   for (const tuning::TunableParameter& p : target.parameters())
     values.push_back(recorded.at(p.name).number());
   return values;
-}
-
-// The parts of a frozen file that define its controller (everything but provenance and scenario).
-nlohmann::json controller_part(const io::FrozenFile& file) {
-  nlohmann::json j = io::to_json(file);
-  return {{"scheme", j["scheme"]},
-          {"sample_time", j["sample_time"]},
-          {"dimensions", j["dimensions"]},
-          {"controller", j["controller"]},
-          {"certificate", j["certificate"]}};
 }
 
 // A seed example's frozen file (afc tune or afc design on an afc-tune-example file) names its

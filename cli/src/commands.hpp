@@ -55,6 +55,9 @@ struct Replay {
 /// afc simulate PARAMS: loads and verifies the frozen file and replays its controller on the
 /// scenario it carries, with the runtime code that would be embedded.
 Replay replay_frozen_file(const std::string& params_path, bool record_trace);
+/// The parts of a frozen file that define its controller: scheme, sample time, dimensions,
+/// controller and certificate (everything but provenance and scenario), as JSON for comparison.
+nlohmann::json controller_part(const io::FrozenFile& file);
 
 /// afc simulate PARAMS --report DIR: writes DIR/trace.csv (the replay), its figures (SVG and
 /// PNG) and DIR/report.html with the replay's metrics. Returns the page's path.

@@ -22,16 +22,6 @@
 namespace afc::cli {
 namespace {
 
-// The parts of a frozen file that define its controller (not provenance or scenario).
-nlohmann::json controller_part(const io::FrozenFile& file) {
-  nlohmann::json j = io::to_json(file);
-  return {{"scheme", j["scheme"]},
-          {"sample_time", j["sample_time"]},
-          {"dimensions", j["dimensions"]},
-          {"controller", j["controller"]},
-          {"certificate", j["certificate"]}};
-}
-
 // The seed example's parameters, frozen by the C++ route (what each example's target starts from).
 io::FrozenFile seed_file(const std::string& scheme) {
   if (scheme == "mimo_regularised_fuzzy")
