@@ -1,7 +1,8 @@
 // afc's matrix-equation solvers against SLICOT (SB03MD for Lyapunov, SB02MD for CARE/DARE) in
 // the same run, on a generated suite. Prints, per problem, both relative residuals (computed by the
 // same formula) and the time ratio afc/SLICOT (CPU time per call, fastest of 5 alternating
-// rounds), then a summary line. docs/performance.md keeps the table.
+// rounds), then a summary line. docs/performance.md keeps the table. Arguments, if any, select
+// problems by name (substrings), e.g. `solvers_vs_slicot "CAREX 2.3" "DAREX 2.1"`.
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -145,6 +146,17 @@ struct Row {
 
 std::vector<Row> rows;
 
+// Problems named on the command line (substrings); empty runs the whole suite. The random
+// problems are generated either way, so a selected problem is the same as in a full run.
+std::vector<std::string> selected;
+
+bool wanted(const std::string& name) {
+  if (selected.empty())
+    return true;
+  return std::any_of(selected.begin(), selected.end(),
+                     [&](const std::string& s) { return name.find(s) != std::string::npos; });
+}
+
 void record(const std::string& name, bool afc_ok, double afc_res, bool sl_ok, double sl_res,
             double t_afc, double t_sl) {
   rows.push_back({name, afc_ok, sl_ok, afc_res, sl_res, t_afc / t_sl});
@@ -157,6 +169,8 @@ void record(const std::string& name, bool afc_ok, double afc_res, bool sl_ok, do
 }
 
 void lyapunov_case(const std::string& name, bool discrete, const MatrixXd& a, const MatrixXd& q) {
+  if (!wanted(name))
+    return;
   afc::design::LyapunovResult ours;
   MatrixXd theirs;
   bool sl_ok = false;
@@ -175,6 +189,8 @@ void lyapunov_case(const std::string& name, bool discrete, const MatrixXd& a, co
 }
 
 void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
+  if (!wanted(name))
+    return;
   const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
   const MatrixXd g = b * b.transpose();
   afc::design::RiccatiResult ours;
@@ -188,6 +204,8 @@ void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, co
 }
 
 void dare_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
+  if (!wanted(name))
+    return;
   const MatrixXd r = MatrixXd::Identity(b.cols(), b.cols());
   afc::design::RiccatiResult ours;
   MatrixXd theirs;
@@ -285,6 +303,8 @@ void carex_case(int group, int index) {
   char name[64];
   std::snprintf(name, sizeof name, "CAREX %d.%d (n=%d)", group, index,
                 e.ok ? static_cast<int>(e.a.rows()) : 0);
+  if (!wanted(name))
+    return;
   if (!e.ok) {
     std::printf("%-34s (not generated: needs a data file)\n", name);
     return;
@@ -318,6 +338,8 @@ void darex_case(int group, int index) {
   char name[64];
   std::snprintf(name, sizeof name, "DAREX %d.%d (n=%d)", group, index,
                 e.ok ? static_cast<int>(e.a.rows()) : 0);
+  if (!wanted(name))
+    return;
   if (!e.ok) {
     std::printf("%-34s (not generated: needs a data file)\n", name);
     return;
@@ -354,7 +376,8 @@ void darex_case(int group, int index) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  selected.assign(argv + 1, argv + argc);
   const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
   if (threads == nullptr || std::string(threads) != "1")
     std::printf(
@@ -431,6 +454,8 @@ int main() {
     if (r.afc_ok && r.slicot_ok)
       ratios.push_back(r.ratio);
   }
+  if (ratios.empty())
+    return 0;
   std::sort(ratios.begin(), ratios.end());
   std::printf(
       "summary: afc residual within 10x of SLICOT on %d of %d problems SLICOT solved; afc solved "
