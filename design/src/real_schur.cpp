@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "small_schur.hpp"
+
 // LAPACK's real Schur factorisation (blocked, several times faster than Eigen::RealSchur for
 // n >~ 20). LOGICAL is int with gfortran; a hidden length follows each CHARACTER argument.
 extern "C" void dgees_(const char* jobvs, const char* sort,
@@ -21,26 +23,40 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   f.t = a;
   f.u.resize(a.rows(), a.rows());
   int sdim = 0, info = 0;
-  // Below LAPACK's blocking crossovers (dgehrd blocks from n = 128, dhseqr switches from dlahqr
-  // at n = 75) 66 n doubles cover dgees' optimal workspace, and the size query costs as much as a
-  // small factorisation; above them the query decides.
-  int lwork = 66 * n + 64;
-  if (n > 64) {
-    double query = 0.0, wr = 0.0, wi = 0.0;
-    const int ask = -1;
-    dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, &wr, &wi, f.u.data(), &n, &query, &ask,
-           nullptr, &info, 1, 1);
-    lwork = std::max(lwork, static_cast<int>(query));
+  // Up to order 32 the small-matrix routines (see small_schur.hpp); LAPACK when they decline.
+  std::vector<double> buffer;
+  double small_wr[kSmallSchurMaxOrder], small_wi[kSmallSchurMaxOrder];
+  const bool small =
+      n <= kSmallSchurMaxOrder &&
+      small_real_schur(n, f.t.data(), f.u.data(), small_wr, small_wi, false, nullptr);
+  const double* wr = small_wr;
+  const double* wi = small_wi;
+  if (!small) {
+    if (n <= kSmallSchurMaxOrder)
+      f.t = a;
+    // Below LAPACK's blocking crossovers (dgehrd blocks from n = 128, dhseqr switches from dlahqr
+    // at n = 75) 66 n doubles cover dgees' optimal workspace, and the size query costs as much as a
+    // small factorisation; above them the query decides.
+    int lwork = 66 * n + 64;
+    if (n > 64) {
+      double query = 0.0, unused_wr = 0.0, unused_wi = 0.0;
+      const int ask = -1;
+      dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, &unused_wr, &unused_wi, f.u.data(), &n,
+             &query, &ask, nullptr, &info, 1, 1);
+      lwork = std::max(lwork, static_cast<int>(query));
+    }
+    // One allocation: real parts, imaginary parts, then the workspace.
+    buffer.resize(static_cast<std::size_t>(2 * n + lwork));
+    double* lapack_wr = buffer.data();
+    double* lapack_wi = lapack_wr + n;
+    dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, lapack_wr, lapack_wi, f.u.data(), &n,
+           lapack_wi + n, &lwork, nullptr, &info, 1, 1);
+    if (info != 0)
+      return f;
+    wr = lapack_wr;
+    wi = lapack_wi;
   }
-  // One allocation: real parts, imaginary parts, then the workspace.
-  std::vector<double> buffer(static_cast<std::size_t>(2 * n + lwork));
-  double* wr = buffer.data();
-  double* wi = wr + n;
-  dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, wr, wi, f.u.data(), &n, wi + n, &lwork,
-         nullptr, &info, 1, 1);
-  if (info != 0)
-    return f;
-  // dgees returns the standardised form: 2x2 blocks with equal diagonal entries and a complex
+  // Both return the standardised form: 2x2 blocks with equal diagonal entries and a complex
   // pair, 1x1 blocks for real eigenvalues, and exact zeros below the blocks.
   f.blocks.reserve(static_cast<std::size_t>(n));
   f.eigenvalues.reserve(static_cast<std::size_t>(n));

@@ -14,6 +14,7 @@
 #include "dare_doubling.hpp"
 #include "quasi_triangular.hpp"
 #include "real_schur.hpp"
+#include "small_schur.hpp"
 
 // LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
 // gfortran; one hidden length argument follows per CHARACTER argument.
@@ -229,10 +230,22 @@ bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11,
   return correction.allFinite();
 }
 
-// Eigenvalues of M (LAPACK dgeev, no eigenvectors): used only when the closed-loop spectrum
+// Eigenvalues of M (the small-matrix QR iteration up to order 32, else LAPACK dgeev; no
+// eigenvectors): used only when the closed-loop spectrum
 // cannot be read off the ordered Schur form (see closed_loop_abscissa in riccati.hpp).
 std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
   const int n = static_cast<int>(m.rows()), one = 1;
+  std::vector<std::complex<double>> values;
+  if (n <= detail::kSmallSchurMaxOrder) {
+    constexpr int kMax = detail::kSmallSchurMaxOrder;
+    double copy[kMax * kMax], small_wr[kMax], small_wi[kMax];  // m itself stays for dgeev
+    std::copy(m.data(), m.data() + n * n, copy);
+    if (detail::small_real_schur(n, copy, nullptr, small_wr, small_wi, false, nullptr)) {
+      for (int i = 0; i < n; ++i)
+        values.emplace_back(small_wr[i], small_wi[i]);
+      return values;
+    }
+  }
   std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
   double query = 0.0, unused = 0.0;
   int lwork = -1, info = 0;
@@ -244,7 +257,6 @@ std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
   std::vector<double> work(static_cast<std::size_t>(lwork));
   dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one,
          work.data(), &lwork, &info, 1, 1);
-  std::vector<std::complex<double>> values;
   if (info != 0) {  // not converged: report NaN, which fails every stability test
     values.assign(static_cast<std::size_t>(n), {std::numeric_limits<double>::quiet_NaN(), 0.0});
     return values;
@@ -342,9 +354,15 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   Eigen::Map<Eigen::MatrixXd> h(h_data, m, m);
   h << a, -alpha * g, -q / alpha, -a.transpose();
 
-  // Ordered real Schur form of the Hamiltonian: its stable invariant subspace gives X.
+  // Ordered real Schur form of the Hamiltonian: its stable invariant subspace gives X. Up to
+  // n = 16 by the small-matrix routines (a fraction of dgees' cost there); LAPACK when they
+  // decline, on the Hamiltonian formed again.
+  const bool small = m <= detail::kSmallSchurMaxOrder &&
+                     detail::small_real_schur(m, h_data, vs, wr, wi, true, &sdim);
+  if (!small && m <= detail::kSmallSchurMaxOrder)
+    h << a, -alpha * g, -q / alpha, -a.transpose();
   std::vector<double> large_work;  // only where LAPACK's blocking wants more than `work`
-  if (m > kSkipQueryUpTo) {
+  if (!small && m > kSkipQueryUpTo) {
     double query = 0.0;
     int query_size = -1;
     dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, &query,
@@ -355,8 +373,10 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
       work = large_work.data();
     }
   }
-  dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
-         bwork, &info, 1, 1);
+  if (!small) {
+    dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
+           bwork, &info, 1, 1);
+  }
   if (info != 0 && info != m + 2) {
     return no_stabilising_solution("LAPACK dgees failed (info " + std::to_string(info) + ")");
   }

@@ -1,0 +1,37 @@
+// Internal: the real Schur form of small matrices (order up to 32) on plain loops, with the
+// stable eigenvalues optionally ordered first.
+//
+// Why: the CAREs, DAREs and Lyapunov equations of the papers have orders 2-4, so their
+// Hamiltonians are 4 x 4 to 8 x 8. There LAPACK's dgees spends most of its time outside the
+// arithmetic (dlamch and lsame queries in dlahqr and dlanv2, workspace and balancing set-up,
+// dtrsen's checks): about 56k instructions for a 4 x 4 matrix whose QR iteration needs a few
+// thousand. The same algorithms written for a fixed small capacity (Householder Hessenberg
+// reduction; Francis double-shift QR with the deflation test, exceptional shifts and 2 x 2
+// standardisation of LAPACK's dlahqr / dlanv2; swaps of adjacent diagonal blocks with the
+// accuracy test of dlaexc) cost a fraction of that: measured against SLICOT (which calls dgees)
+// 0.6 of its time at order 4, 0.8 at order 10, 0.95 at 20 and parity at about 40, where the
+// arithmetic dominates both; hence the capacity of 32. Every failure (no convergence, a swap that
+// fails its test, entries too large or too small to handle without scaling) returns false, and
+// the callers then use LAPACK on the original matrix.
+#pragma once
+
+namespace afc::design::detail {
+
+/// Largest order the small-matrix Schur routines take.
+constexpr int kSmallSchurMaxOrder = 32;
+
+/// The real Schur form A = U T U^T of the m x m column-major array `t` (leading dimension m,
+/// 1 <= m <= kSmallSchurMaxOrder), computed in place: on return `t` holds T in LAPACK's
+/// standardised form (1 x 1 blocks for real eigenvalues; 2 x 2 blocks with equal diagonal
+/// entries and off-diagonal entries of opposite sign for complex pairs; exact zeros below the
+/// blocks) and `u` (m x m, leading dimension m) the orthogonal Schur vectors. `u` may be null
+/// when only the eigenvalues are wanted (T is then only partly reduced). wr / wi receive the
+/// eigenvalues in diagonal order. With `stable_first` (requires `u`) the blocks are reordered
+/// so that the eigenvalues with negative real part come first, and `stable_count` (may be null)
+/// receives their number. False when the iteration did not converge, a reordering swap failed
+/// its accuracy test, or the entries are not finite or span a range that needs scaling; the
+/// contents of t, u, wr and wi are then unspecified.
+bool small_real_schur(int m, double* t, double* u, double* wr, double* wi, bool stable_first,
+                      int* stable_count);
+
+}  // namespace afc::design::detail
