@@ -28,9 +28,12 @@ constexpr int kSmallSchurMaxOrder = 32;
 /// when only the eigenvalues are wanted (T is then only partly reduced). wr / wi receive the
 /// eigenvalues in diagonal order. With `stable_first` (requires `u`) the blocks are reordered
 /// so that the eigenvalues with negative real part come first, and `stable_count` (may be null)
-/// receives their number. False when the iteration did not converge, a reordering swap failed
-/// its accuracy test, or the entries are not finite or span a range that needs scaling; the
-/// contents of t, u, wr and wi are then unspecified.
+/// receives their number. As with LAPACK's dgees, the swaps' rounding can move an eigenvalue
+/// within a few ulp of the imaginary axis across it: the count is of those selected before the
+/// swaps, and wr / wi are the reordered form's (callers check the split and the axis distance).
+/// False when the iteration did not converge, a reordering swap failed its accuracy test, or the
+/// entries are not finite or span a range that needs scaling; the contents of t, u, wr and wi are
+/// then unspecified.
 bool small_real_schur(int m, double* t, double* u, double* wr, double* wi, bool stable_first,
                       int* stable_count);
 
