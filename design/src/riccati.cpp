@@ -291,9 +291,10 @@ constexpr double kTrustedSchurCorrection = 1e-6;
 void care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& x, Eigen::MatrixXd& r,
                           Eigen::MatrixXd& gx) {
-  r = q;
-  detail::gemm('T', 'N', 1.0, a, x, 1.0, r);
-  detail::gemm('N', 'N', 1.0, x, a, 1.0, r);
+  // A^T X + X A = M^T + M with M = X A for the symmetric X: three products instead of four.
+  detail::gemm('N', 'N', 1.0, x, a, 0.0, gx);
+  r.resize(x.rows(), x.cols());
+  r.noalias() = q + gx + gx.transpose();
   detail::gemm('N', 'N', 1.0, g, x, 0.0, gx);
   detail::gemm('N', 'N', -1.0, x, gx, 1.0, r);
   symmetrise(r);
