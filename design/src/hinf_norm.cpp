@@ -1,13 +1,16 @@
 #include "afc/design/hinf_norm.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <string>
 #include <vector>
+
+#include "real_schur.hpp"
 
 namespace afc::design {
 
@@ -37,8 +40,15 @@ HInfinityNormResult hinf_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
     out.reason = "A, B, C, D must be finite";
     return out;
   }
-  const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
-  if (!(poles.real().maxCoeff() < 0.0)) {
+  const std::vector<std::complex<double>> poles = detail::eigenvalues(a);
+  double abscissa = -std::numeric_limits<double>::infinity();
+  for (const auto& pole : poles)
+    abscissa = std::isnan(pole.real()) ? pole.real() : std::max(abscissa, pole.real());
+  if (std::isnan(abscissa)) {
+    out.reason = "the eigenvalues of A could not be computed (QR iteration did not converge)";
+    return out;
+  }
+  if (!(abscissa < 0.0)) {
     out.reason = "A is not Hurwitz: the H-infinity norm is infinite (or undefined)";
     return out;
   }
@@ -50,10 +60,10 @@ HInfinityNormResult hinf_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   if (dc >= gamma)
     gamma = dc, peak = 0.0;
   double resonance = 0.0, best_ratio = -1.0;
-  for (Eigen::Index i = 0; i < poles.size(); ++i) {
-    const double ratio = std::abs(poles[i].imag() / poles[i].real());
+  for (const auto& pole : poles) {
+    const double ratio = std::abs(pole.imag() / pole.real());
     if (ratio > best_ratio)
-      best_ratio = ratio, resonance = std::abs(poles[i]);
+      best_ratio = ratio, resonance = std::abs(pole);
   }
   if (resonance > 0.0) {
     const double g = frequency_response_gain(a, b, c, d, resonance);
@@ -76,12 +86,16 @@ HInfinityNormResult hinf_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
     h << a_gamma, b * r_llt.solve(b.transpose()),
         -c.transpose() * (Eigen::MatrixXd::Identity(p, p) + d * r_llt.solve(d.transpose())) * c,
         -a_gamma.transpose();
-    const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(h, false).eigenvalues();
     const double scale = std::max(1.0, h.norm());
     std::vector<double> omegas;
-    for (Eigen::Index i = 0; i < eig.size(); ++i) {
-      if (std::abs(eig[i].real()) <= 1e-8 * scale && eig[i].imag() >= 0.0)
-        omegas.push_back(eig[i].imag());
+    for (const auto& lambda : detail::eigenvalues(h)) {
+      if (std::isnan(lambda.real())) {  // not converged: no crossing test is possible
+        out.reason = "the Hamiltonian's eigenvalues could not be computed at gamma = " +
+                     std::to_string(trial);
+        return out;
+      }
+      if (std::abs(lambda.real()) <= 1e-8 * scale && lambda.imag() >= 0.0)
+        omegas.push_back(lambda.imag());
     }
     if (omegas.empty()) {
       out.ok = true;

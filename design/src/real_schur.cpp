@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ extern "C" void dgees_(const char* jobvs, const char* sort,
                        int (*select)(const double*, const double*), const int* n, double* a,
                        const int* lda, int* sdim, double* wr, double* wi, double* vs,
                        const int* ldvs, double* work, const int* lwork, int* bwork, int* info,
+                       std::size_t, std::size_t);
+extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a,
+                       const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
+                       double* vr, const int* ldvr, double* work, const int* lwork, int* info,
                        std::size_t, std::size_t);
 
 namespace afc::design::detail {
@@ -70,6 +75,43 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   }
   f.ok = true;
   return f;
+}
+
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m) {
+  const int n = static_cast<int>(m.rows()), one = 1;
+  std::vector<std::complex<double>> values;
+  values.reserve(static_cast<std::size_t>(n));
+  if (n <= kSmallSchurMaxOrder) {
+    double copy[kSmallSchurMaxOrder * kSmallSchurMaxOrder];
+    double wr[kSmallSchurMaxOrder], wi[kSmallSchurMaxOrder];
+    std::copy(m.data(), m.data() + n * n, copy);
+    if (small_real_schur(n, copy, nullptr, wr, wi, false, nullptr)) {
+      for (int i = 0; i < n; ++i)
+        values.emplace_back(wr[i], wi[i]);
+      return values;
+    }
+  }
+  // LAPACK dgeev without vectors; above order 64 its workspace query decides (as for dgees).
+  Eigen::MatrixXd a = m;
+  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
+  double query = 0.0, unused = 0.0;
+  int lwork = 66 * n + 64, info = 0;
+  if (n > 64) {
+    const int ask = -1;
+    dgeev_("N", "N", &n, a.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
+           &ask, &info, 1, 1);
+    lwork = std::max(lwork, static_cast<int>(query));
+  }
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  dgeev_("N", "N", &n, a.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one,
+         work.data(), &lwork, &info, 1, 1);
+  if (info != 0) {  // not converged: NaN, which fails every stability test
+    values.assign(static_cast<std::size_t>(n), {std::numeric_limits<double>::quiet_NaN(), 0.0});
+    return values;
+  }
+  for (int i = 0; i < n; ++i)
+    values.emplace_back(wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]);
+  return values;
 }
 
 std::string check_lyapunov_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <string>
 #include <vector>
 
 namespace afc::design::detail {
@@ -22,6 +23,11 @@ struct RealSchurForm {
 };
 
 RealSchurForm real_schur(const Eigen::MatrixXd& a);
+
+/// Eigenvalues of a square M, no vectors: the small-matrix QR iteration up to order 32
+/// (small_schur.hpp), LAPACK dgeev above or when it declines. All NaN when the iteration does not
+/// converge, so that a stability test on them fails instead of passing.
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m);
 
 /// Empty when A (n x n, non-empty) and Q (n x n, symmetric, both finite) are valid inputs of a
 /// Lyapunov equation; else the reason.

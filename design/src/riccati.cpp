@@ -34,9 +34,6 @@ void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, 
              const int* ipiv, double* b, const int* ldb, int* info, std::size_t);
 void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
              double* rcond, double* work, int* iwork, int* info, std::size_t);
-void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
-            double* wr, double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr,
-            double* work, const int* lwork, int* info, std::size_t, std::size_t);
 }
 
 namespace afc::design {
@@ -228,42 +225,6 @@ bool care_correction_from_schur(const Eigen::MatrixXd& t11, const double* u11,
     return false;
   symmetrise(correction);
   return correction.allFinite();
-}
-
-// Eigenvalues of M (the small-matrix QR iteration up to order 32, else LAPACK dgeev; no
-// eigenvectors): used only when the closed-loop spectrum
-// cannot be read off the ordered Schur form (see closed_loop_abscissa in riccati.hpp).
-std::vector<std::complex<double>> eigenvalues(Eigen::MatrixXd m) {
-  const int n = static_cast<int>(m.rows()), one = 1;
-  std::vector<std::complex<double>> values;
-  if (n <= detail::kSmallSchurMaxOrder) {
-    constexpr int kMax = detail::kSmallSchurMaxOrder;
-    double copy[kMax * kMax], small_wr[kMax], small_wi[kMax];  // m itself stays for dgeev
-    std::copy(m.data(), m.data() + n * n, copy);
-    if (detail::small_real_schur(n, copy, nullptr, small_wr, small_wi, false, nullptr)) {
-      for (int i = 0; i < n; ++i)
-        values.emplace_back(small_wr[i], small_wi[i]);
-      return values;
-    }
-  }
-  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
-  double query = 0.0, unused = 0.0;
-  int lwork = -1, info = 0;
-  if (n > kSkipQueryUpTo) {
-    dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
-           &lwork, &info, 1, 1);
-  }
-  lwork = std::max(small_workspace(n), static_cast<int>(query));
-  std::vector<double> work(static_cast<std::size_t>(lwork));
-  dgeev_("N", "N", &n, m.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one,
-         work.data(), &lwork, &info, 1, 1);
-  if (info != 0) {  // not converged: report NaN, which fails every stability test
-    values.assign(static_cast<std::size_t>(n), {std::numeric_limits<double>::quiet_NaN(), 0.0});
-    return values;
-  }
-  for (int i = 0; i < n; ++i)
-    values.emplace_back(wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]);
-  return values;
 }
 
 // max f(lambda) over the eigenvalues, NaN if any is NaN (so that a failed eigenvalue computation
@@ -480,7 +441,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
     closed_loop = a;
     detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
     result.closed_loop_abscissa =
-        largest(eigenvalues(closed_loop), [](const auto& lambda) { return lambda.real(); });
+        largest(detail::eigenvalues(closed_loop), [](const auto& lambda) { return lambda.real(); });
   } else {
     for (int i = 0; i < n; ++i)
       result.closed_loop_abscissa = std::max(result.closed_loop_abscissa, wr[i]);
@@ -666,7 +627,7 @@ void refine_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen
 
 // Spectral radius of the closed loop from its eigenvalues (NaN when they could not be computed).
 double spectral_radius(const Eigen::MatrixXd& m) {
-  return largest(eigenvalues(m), [](const auto& lambda) { return std::abs(lambda); });
+  return largest(detail::eigenvalues(m), [](const auto& lambda) { return std::abs(lambda); });
 }
 
 // A doubling solution is kept when it is finite, stabilises A - B K (checked on the eigenvalues,
