@@ -527,12 +527,18 @@ TuneConfig read_tune_config(const nlohmann::json& tree, const std::string& path)
   if (!tuning::is_tuning_algorithm(problem.search.algorithm)) {
     t.at("algorithm").fail(tuning::unknown_algorithm_reason(problem.search.algorithm, false));
   }
-  if (!designed && !tuning::is_derivative_free_algorithm(problem.search.algorithm)) {
+  if (!designed && problem.search.algorithm == "ipopt") {
     t.at("algorithm")
-        .fail("scheme " + config.scheme +
-              " is tuned by derivative-free NLopt searches only (e.g. LN_BOBYQA, LN_SBPLX, "
-              "GN_CRS2_LM; see afc list); '" +
-              problem.search.algorithm + "' is not one");
+        .fail("ipopt needs the exact gradient of the simulated cost, which afc computes for "
+              "gp_robust_fnn only (forward-mode AD through its design and the plant); scheme " +
+              config.scheme +
+              " is tuned by ipopt_fd (Ipopt with central-difference gradients), ceres_lm or a "
+              "derivative-free NLopt algorithm");
+  }
+  if (!designed && problem.search.algorithm == "ceres_lm" && !problem.variations.empty()) {
+    t.at("algorithm")
+        .fail("ceres_lm fits the nominal case's error series; it does not price "
+              "tuning.scenarios (use ipopt_fd or an NLopt algorithm)");
   }
   if (problem.search.algorithm == "ipopt" &&
       !dynamic_cast<const design::InvertedPendulum*>(problem.plant.get())) {

@@ -282,33 +282,86 @@ io::FrozenFile read_scheme_controller(const JsonField& controller, const design:
 
 namespace {
 
+// A trace column of the simulator's layout: `prefix` alone (one channel) or followed by the
+// channel's number (design/sim/simulator.hpp: e, e1, e2, ...; u, u1, ...).
+bool is_channel_column(const std::string& name, char prefix) {
+  return !name.empty() && name[0] == prefix &&
+         std::all_of(name.begin() + 1, name.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The errors r_i - y_i (what the simulator's ise integrates) and inputs at the trace's rows.
+void fill_series_from_trace(const design::Trace& trace, tuning::ErrorSeries& series) {
+  series = {};
+  if (trace.rows.size() >= 2)
+    series.spacing = trace.rows[1][0] - trace.rows[0][0];
+  for (const auto& row : trace.rows) {
+    for (std::size_t c = 0; c < trace.columns.size(); ++c) {
+      if (is_channel_column(trace.columns[c], 'e'))
+        series.errors.push_back(row[c]);
+      else if (is_channel_column(trace.columns[c], 'u'))
+        series.inputs.push_back(row[c]);
+    }
+  }
+}
+
+// One run of a scheme's controller; with `series` (and the trace) also the samples ceres_lm fits.
+template <typename Controller, typename Params>
+design::SimulationResult run_controller(const Params& p, const design::Plant& plant,
+                                        const design::Scenario& s,
+                                        const design::SimulationOptions& o,
+                                        tuning::ErrorSeries* series) {
+  Controller controller(p);
+  design::SimulationResult result = design::simulate(plant, controller, s, o);
+  if (series != nullptr && o.record_trace)
+    fill_series_from_trace(result.trace, *series);
+  return result;
+}
+
 design::SimulationResult run(const runtime::MimoRegularisedFuzzyParams& p,
                              const design::Plant& plant, const design::Scenario& s,
-                             const design::SimulationOptions& o) {
-  runtime::MimoRegularisedFuzzyController<double> controller(p);
-  return design::simulate(plant, controller, s, o);
+                             const design::SimulationOptions& o, tuning::ErrorSeries* series) {
+  return run_controller<runtime::MimoRegularisedFuzzyController<double>>(p, plant, s, o, series);
 }
 design::SimulationResult run(const runtime::ObserverIt2FnnParams& p, const design::Plant& plant,
-                             const design::Scenario& s, const design::SimulationOptions& o) {
-  runtime::ObserverIt2FnnController<double> controller(p);
-  return design::simulate(plant, controller, s, o);
+                             const design::Scenario& s, const design::SimulationOptions& o,
+                             tuning::ErrorSeries* series) {
+  return run_controller<runtime::ObserverIt2FnnController<double>>(p, plant, s, o, series);
 }
 design::SimulationResult run(const runtime::HybridPetriFnnParams& p, const design::Plant& plant,
-                             const design::Scenario& s, const design::SimulationOptions& o) {
-  runtime::HybridPetriFnnController<double> controller(p);
-  return design::simulate(plant, controller, s, o);
+                             const design::Scenario& s, const design::SimulationOptions& o,
+                             tuning::ErrorSeries* series) {
+  return run_controller<runtime::HybridPetriFnnController<double>>(p, plant, s, o, series);
 }
 design::SimulationResult run(const runtime::HInfinityTrackingParams& p, const design::Plant& plant,
-                             const design::Scenario& s, const design::SimulationOptions& o) {
+                             const design::Scenario& s, const design::SimulationOptions& o,
+                             tuning::ErrorSeries* series) {
   runtime::HInfinityTrackingController controller(p);
   design::PsiTrackingMeter meter(controller, p.sample_time, s.transient);
+  const bool with_series = series != nullptr && o.record_trace;
+  if (with_series)
+    meter.record_every(o.trace_every);
   design::SimulationResult result = design::simulate(plant, meter, s, o);
   meter.write_to(result.metrics);
+  if (with_series) {
+    // The cost measures psi - psi_m (the meter's), not the trace's r - theta.
+    fill_series_from_trace(result.trace, *series);
+    series->errors = meter.recorded_errors();
+  }
   return result;
 }
 design::SimulationResult run(const runtime::GpRobustFnnParams&, const design::Plant&,
-                             const design::Scenario&, const design::SimulationOptions&) {
+                             const design::Scenario&, const design::SimulationOptions&,
+                             tuning::ErrorSeries*) {
   throw std::invalid_argument("scheme: gp_robust_fnn is replayed by its own route");
+}
+
+design::SimulationResult simulate_case(const io::FrozenFile& file, const design::Plant& plant,
+                                       const design::Scenario& scenario, bool record_trace,
+                                       tuning::ErrorSeries* series) {
+  design::SimulationOptions o;
+  o.record_trace = record_trace;
+  return std::visit([&](const auto& p) { return run(p, plant, scenario, o, series); },
+                    file.controller);
 }
 
 // The config's controller with the candidate's values written at the tunables' paths, read
@@ -347,7 +400,7 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
     const io::FrozenFile file = controller_of(values);
     tuning::CaseRun out;
     design::SimulationResult r =
-        simulate_frozen(file, *cases_[k].plant, cases_[k].scenario, record_trace);
+        simulate_case(file, *cases_[k].plant, cases_[k].scenario, record_trace, &out.series);
     out.metrics = std::move(r.metrics);
     out.trace = std::move(r.trace);
     out.duration = cases_[k].scenario.duration;
@@ -395,9 +448,7 @@ class ConfigSchemeTarget final : public tuning::TuningTarget {
 
 design::SimulationResult simulate_frozen(const io::FrozenFile& file, const design::Plant& plant,
                                          const design::Scenario& scenario, bool record_trace) {
-  design::SimulationOptions o;
-  o.record_trace = record_trace;
-  return std::visit([&](const auto& p) { return run(p, plant, scenario, o); }, file.controller);
+  return simulate_case(file, plant, scenario, record_trace, nullptr);
 }
 
 std::unique_ptr<tuning::TuningTarget> make_config_target(const TuneConfig& config) {

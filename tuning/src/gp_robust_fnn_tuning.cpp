@@ -232,6 +232,7 @@ SearchResult search_with_ipopt(const TuningProblem& problem, const std::vector<d
   IpoptOptions options;
   options.max_evaluations = problem.search.max_evaluations;
   options.checkpoint = problem.search.checkpoint;
+  options.stop_requested = problem.search.stop_requested;
   GradientFunction gradient;
   if (exact_gradient) {
     gradient = [&](const std::vector<double>& values) {
@@ -308,6 +309,7 @@ SearchResult search_with_levenberg_marquardt(const TuningProblem& problem,
   LeastSquaresOptions options;
   options.max_evaluations = problem.search.max_evaluations;
   options.checkpoint = problem.search.checkpoint;
+  options.stop_requested = problem.search.stop_requested;
   SearchResult result = minimize_least_squares(problem.parameters, initial, residuals, options);
   // Rank the result by the tuner's own cost, like every other back end.
   result.best_cost = evaluate(problem, result.best_values).cost;

@@ -192,7 +192,7 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    return !budget_used_ && !error_;
+    return !budget_used_ && !interrupted_ && !error_;
   }
 
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
@@ -224,6 +224,7 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   }
 
   bool budget_used() const { return budget_used_; }
+  bool interrupted() const { return interrupted_; }
 
  private:
   std::vector<double> values_of(const std::vector<double>& u) const {
@@ -259,6 +260,10 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   bool counted_cost(const std::vector<double>& u, double& c) {
     if (result_.evaluations >= options_.max_evaluations) {
       budget_used_ = true;
+      return false;
+    }
+    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
+      interrupted_ = true;  // refused like an evaluation past the budget
       return false;
     }
     const std::vector<double> values = values_of(u);
@@ -329,6 +334,7 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   double best_cost_ = 0.0;
   std::vector<double> best_point_;
   bool budget_used_ = false;
+  bool interrupted_ = false;
   std::exception_ptr error_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   std::vector<double> final_point_;
@@ -485,7 +491,10 @@ SearchResult minimize_ipopt(const std::vector<TunableParameter>& parameters,
       new UnitBoxProblem(parameters, initial, cost, gradient, options, result);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
   problem->conclude();
-  result.stop_reason = problem->budget_used() ? "evaluation budget used" : describe(status);
+  result.interrupted = problem->interrupted();
+  result.stop_reason = result.interrupted       ? "interrupted"
+                       : problem->budget_used() ? "evaluation budget used"
+                                                : describe(status);
   return result;
 }
 
@@ -523,7 +532,8 @@ SearchResult minimize_ipopt_logged(const std::vector<TunableParameter>& paramete
     }
   }
   SearchResult result = minimize_ipopt(parameters, initial, logged_cost, logged_gradient, logged);
-  log.check_log_used_up();
+  if (!result.interrupted)  // a run stopped while replaying has not reached the log's end
+    log.check_log_used_up();
   result.replayed_evaluations = log.replayed_costs();
   result.elapsed_seconds = log.elapsed_seconds();
   return result;

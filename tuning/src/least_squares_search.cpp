@@ -75,6 +75,10 @@ class ResidualEvaluator {
         budget_used_ = true;
         return false;
       }
+      if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
+        interrupted_ = true;  // refused like a trial point past the budget
+        return false;
+      }
       center_u_.clear();
       std::vector<double> r = evaluate(u, false);
       if (!finite_of_right_length(r))
@@ -151,8 +155,9 @@ class ResidualEvaluator {
   /// Coordinates held constant by the active set (their Jacobian columns are not probed).
   void hold(const std::vector<bool>& held) { held_ = held; }
 
-  bool must_stop() const { return budget_used_ || error_ != nullptr; }
+  bool must_stop() const { return budget_used_ || interrupted_ || error_ != nullptr; }
   bool budget_used() const { return budget_used_; }
+  bool interrupted() const { return interrupted_; }
   void rethrow_any() const {
     if (error_)
       std::rethrow_exception(error_);
@@ -206,6 +211,7 @@ class ResidualEvaluator {
   bool has_best_ = false;
   double best_cost_ = 0.0;
   bool budget_used_ = false;
+  bool interrupted_ = false;
   std::exception_ptr error_;
 };
 
@@ -350,7 +356,8 @@ SearchResult minimize_least_squares(const std::vector<TunableParameter>& paramet
           return log.outputs("residuals", v, [&] { return residuals(v); });
         },
         unlogged);
-    log.check_log_used_up();
+    if (!result.interrupted)  // a run stopped while replaying has not reached the log's end
+      log.check_log_used_up();
     result.replayed_evaluations = log.replayed_calls();
     result.elapsed_seconds = log.elapsed_seconds();
     return result;
@@ -378,7 +385,7 @@ SearchResult minimize_least_squares(const std::vector<TunableParameter>& paramet
   for (std::size_t round = 0; round <= 2 * n; ++round) {
     summary = solve_with_held(evaluator, options, held, unit, bound_reached);
     usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
-    if (!usable || evaluator.budget_used())
+    if (!usable || evaluator.budget_used() || evaluator.interrupted())
       break;
     std::vector<double> r(m), jacobian(m * n);
     if (!evaluator.evaluate_at(unit.data(), r.data(), jacobian.data(), std::vector<bool>(n, false)))
@@ -408,7 +415,10 @@ SearchResult minimize_least_squares(const std::vector<TunableParameter>& paramet
     result.best_values = initial;
     result.best_cost = initial_cost;
   }
-  if (evaluator.budget_used()) {
+  result.interrupted = evaluator.interrupted();
+  if (result.interrupted) {
+    result.stop_reason = "interrupted";
+  } else if (evaluator.budget_used()) {
     result.stop_reason = "evaluation budget used";
   } else if (usable && !settled && bound_reached) {
     result.stop_reason = "active set still changing after " + std::to_string(2 * n + 1) + " solves";

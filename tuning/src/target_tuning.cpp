@@ -1,8 +1,13 @@
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
+#include "afc/tuning/ipopt_search.hpp"
+#include "afc/tuning/least_squares_search.hpp"
 #include "afc/tuning/target.hpp"
 
 namespace afc::tuning {
@@ -59,6 +64,159 @@ TargetEvaluation evaluate_target(const TuningTarget& target, const TargetTuning&
   return out;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The progress of a gradient back end's stage, reported after each live evaluation as
+// minimize_bounded reports its own (the evaluations replayed from a log are not counted here).
+class StageProgress {
+ public:
+  explicit StageProgress(const SearchOptions& stage) : stage_(stage), since_(Clock::now()) {}
+
+  void record(double cost) {
+    ++evaluations_;
+    best_ = std::min(best_, cost);
+    report(false);
+  }
+  void finish() { report(true); }
+
+ private:
+  void report(bool finished) const {
+    if (!stage_.on_progress)
+      return;
+    SearchProgress p;
+    p.evaluations = evaluations_;
+    p.max_evaluations = stage_.max_evaluations;
+    p.best_cost = best_;
+    p.best_feasible = evaluations_ > 0 && best_ < stage_.feasible_below;
+    p.elapsed_seconds = p.live_seconds =
+        std::chrono::duration<double>(Clock::now() - since_).count();
+    p.finished = finished;
+    stage_.on_progress(p);
+  }
+
+  const SearchOptions& stage_;
+  Clock::time_point since_;
+  int evaluations_ = 0;
+  double best_ = std::numeric_limits<double>::infinity();
+};
+
+// Refuses a stage no target can run before anything is simulated: "ipopt" needs the exact
+// gradient of the cost (only gp_robust_fnn's tuner has one, cost_gradient.hpp), and ceres_lm fits
+// one run's error series, so it cannot price several cases.
+void check_stage(const TuningTarget& target, const TargetTuning& settings,
+                 const SearchOptions& stage) {
+  if (stage.algorithm == "ipopt") {
+    throw std::invalid_argument(
+        "tuning.algorithm: ipopt needs the exact gradient of the simulated cost, which afc "
+        "computes for gp_robust_fnn only; use ipopt_fd (Ipopt with central-difference "
+        "gradients)");
+  }
+  if (stage.algorithm == "ceres_lm" && !settings.nominal_only && target.case_names().size() > 1) {
+    throw std::invalid_argument(
+        "tuning.algorithm: ceres_lm fits the nominal case's error series; it does not price "
+        "the further cases (tuning.scenarios; use ipopt_fd or an NLopt algorithm)");
+  }
+}
+
+// Ipopt on the stage's cost, with its central-difference gradients in unit coordinates.
+SearchResult search_with_ipopt_fd(const std::vector<TunableParameter>& parameters,
+                                  const std::vector<double>& start, const CostFunction& cost,
+                                  const SearchOptions& stage) {
+  IpoptOptions options;
+  options.max_evaluations = stage.max_evaluations;
+  options.checkpoint = stage.checkpoint;
+  options.stop_requested = stage.stop_requested;
+  StageProgress progress(stage);
+  SearchResult result = minimize_ipopt(
+      parameters, start,
+      [&](const std::vector<double>& values) {
+        const double c = cost(values);
+        progress.record(c);
+        return c;
+      },
+      GradientFunction{}, options);
+  progress.finish();
+  return result;
+}
+
+// Levenberg-Marquardt (Ceres) on case 0's error series: r = sqrt(2 w_ise dt) e_j at the series'
+// samples, then sqrt(2 w_effort dt / T) u_j when effort is weighted, so that (1/2)|r|^2
+// approximates the cost's ise and effort terms. A candidate priced by a penalty (invalid,
+// diverged, a constraint broken) gets a flat residual with (1/2)|r|^2 equal to its cost, which
+// pushes LM back towards feasible ones. As gp_robust_fnn's ceres_lm (gp_robust_fnn_tuning.cpp).
+SearchResult search_with_levenberg_marquardt(const TuningTarget& target,
+                                             const TargetTuning& settings,
+                                             const std::vector<TunableParameter>& parameters,
+                                             const std::vector<double>& start,
+                                             const SearchOptions& stage) {
+  const bool effort = settings.weights.effort > 0.0;
+  // The series' sizes, fixed by the first call (at `start`, where the target has proven valid).
+  std::size_t errors = 0, inputs = 0;
+  bool sized = false;
+  // The target's cost of every live evaluation, to rank the result without simulating it again.
+  std::vector<std::pair<std::vector<double>, double>> priced;
+  StageProgress progress(stage);
+  const ResidualFunction residuals = [&](const std::vector<double>& values) {
+    const TargetEvaluation e = evaluate_target(target, settings, values, true, true);
+    progress.record(e.cost);
+    priced.emplace_back(values, e.cost);
+    const ErrorSeries* s = e.valid ? &e.runs[0].series : nullptr;
+    if (!sized) {
+      if (s == nullptr || s->errors.empty()) {
+        throw std::invalid_argument(
+            "tuning.algorithm: ceres_lm needs the tracking-error series of "
+            "a run, which the target " +
+            target.name() + " does not record (use ipopt_fd)");
+      }
+      if (!(s->spacing > 0.0) || s->errors.size() < 2) {
+        throw std::invalid_argument(
+            "tuning.algorithm: ceres_lm needs a series of at least 2 samples");
+      }
+      errors = s->errors.size();
+      inputs = s->inputs.size();
+      sized = true;
+    }
+    const std::size_t length = errors + (effort ? inputs : 0);
+    std::vector<double> r(length, 0.0);
+    const bool priced_by_penalty = s == nullptr || e.runs[0].metrics.diverged ||
+                                   e.cost >= 0.5 * settings.weights.divergence_penalty ||
+                                   s->errors.size() != errors || s->inputs.size() != inputs;
+    if (priced_by_penalty) {
+      std::fill(r.begin(), r.end(), std::sqrt(2.0 * e.cost / static_cast<double>(length)));
+      return r;
+    }
+    const double we = std::sqrt(2.0 * settings.weights.ise * s->spacing);
+    const double wu = std::sqrt(2.0 * settings.weights.effort * s->spacing / e.runs[0].duration);
+    std::size_t at = 0;
+    for (double v : s->errors)
+      r[at++] = we * v;
+    if (effort) {
+      for (double v : s->inputs)
+        r[at++] = wu * v;
+    }
+    return r;
+  };
+  LeastSquaresOptions options;
+  options.max_evaluations = stage.max_evaluations;
+  options.checkpoint = stage.checkpoint;
+  options.stop_requested = stage.stop_requested;
+  SearchResult result = minimize_least_squares(parameters, start, residuals, options);
+  progress.finish();
+  // Ranked by the target's own cost, like every other stage (the nominal case's cost, which is
+  // the stage's cost: check_stage allows ceres_lm only with one priced case).
+  const auto known = std::find_if(priced.begin(), priced.end(),
+                                  [&](const auto& p) { return p.first == result.best_values; });
+  result.best_cost =
+      known != priced.end()
+          ? known->second
+          : evaluate_target(target, settings, result.best_values, settings.nominal_only).cost;
+  return result;
+}
+
+}  // namespace
+
 TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settings) {
   const std::vector<TunableParameter> parameters = target.parameters();
   TargetOutcome outcome;
@@ -85,6 +243,8 @@ TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settin
   if (!settings.case_max_abs_u.empty() &&
       settings.case_max_abs_u.size() != target.case_names().size())
     throw std::invalid_argument("tuning.constraints.max_abs_u: needs one limit per case");
+  for (const SearchOptions& stage : settings.stages)
+    check_stage(target, settings, stage);
 
   const auto start = std::chrono::steady_clock::now();
   outcome.initial = evaluate_target(target, settings, outcome.initial_values, false);
@@ -98,13 +258,16 @@ TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settin
                          ? evaluate_target(target, settings, outcome.initial_values, true).cost
                          : outcome.initial.cost;
   std::vector<double> best = outcome.initial_values;
+  const CostFunction cost = [&](const std::vector<double>& values) {
+    return evaluate_target(target, settings, values, settings.nominal_only).cost;
+  };
   for (const SearchOptions& stage : settings.stages) {
-    SearchResult r = minimize_bounded(
-        parameters, best,
-        [&](const std::vector<double>& values) {
-          return evaluate_target(target, settings, values, settings.nominal_only).cost;
-        },
-        stage, 2.0 * settings.weights.divergence_penalty);
+    SearchResult r =
+        stage.algorithm == "ipopt_fd" ? search_with_ipopt_fd(parameters, best, cost, stage)
+        : stage.algorithm == "ceres_lm"
+            ? search_with_levenberg_marquardt(target, settings, parameters, best, stage)
+            : minimize_bounded(parameters, best, cost, stage,
+                               2.0 * settings.weights.divergence_penalty);
     outcome.evaluations += r.evaluations;
     if (r.best_cost < best_cost) {
       best_cost = r.best_cost;

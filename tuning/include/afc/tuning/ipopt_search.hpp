@@ -1,6 +1,7 @@
 // Smooth bounded minimisation over tunable parameters, with Ipopt (interior point) as the engine.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct IpoptOptions {
   /// Pairs (s, y) kept by the limited-memory quasi-Newton (L-BFGS) Hessian approximation.
   int quasi_newton_memory = 6;
   std::vector<InequalityConstraint> constraints;
+  /// When it becomes true (e.g. set by a signal handler), the next cost evaluation is refused and
+  /// the search ends at the iteration in progress with stop_reason "interrupted", as the budget
+  /// does; the result is then marked interrupted.
+  const std::atomic<bool>* stop_requested = nullptr;
   /// The append-only log (checkpoint.hpp) of every call of the cost, the gradient and the
   /// constraints, and resume from it: Ipopt is deterministic given the same answers, so a resumed
   /// search is answered from the log while the calls match it bit for bit, then continues live,

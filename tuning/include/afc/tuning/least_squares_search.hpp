@@ -2,6 +2,7 @@
 // engine): fits the parameters to a residual vector such as a tracking-error time series.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct LeastSquaresOptions {
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
+  /// When it becomes true (e.g. set by a signal handler), the next trial point is refused and the
+  /// search ends with stop_reason "interrupted" and the best accepted iterate, as the budget does;
+  /// the result is then marked interrupted.
+  const std::atomic<bool>* stop_requested = nullptr;
   /// The append-only log (checkpoint.hpp) of every residual evaluation (the whole vector: about
   /// 25 bytes per residual and evaluation), and resume from it: Levenberg-Marquardt is
   /// deterministic given the same residuals, so a resumed search is answered from the log while

@@ -16,11 +16,24 @@
 
 namespace afc::tuning {
 
+/// The samples of a run that the least-squares back end (ceres_lm) fits, taken at the trace's
+/// rows t_j = t_0 + j spacing: the tracking errors whose squares the cost's ISE integrates and
+/// the inputs whose squares its control energy integrates, so that spacing * sum_j |e_j|^2
+/// approximates the ISE and spacing * sum_j |u_j|^2 the control energy. Sample-major: every
+/// output (input) at t_0, then at t_1, ...
+struct ErrorSeries {
+  double spacing = 0.0;
+  std::vector<double> errors;
+  std::vector<double> inputs;
+};
+
 /// One simulated case of a candidate: its metrics (and trace when asked for), plus the duration
 /// and sample time it ran with (the cost needs both).
 struct CaseRun {
   design::Metrics metrics;
   design::Trace trace;
+  /// Recorded with the trace by targets that provide it (empty otherwise; ceres_lm needs it).
+  ErrorSeries series;
   double duration = 0.0;
   double sample_time = 0.0;
 };
@@ -51,7 +64,11 @@ class TuningTarget {
 
 /// How a target is tuned: the cost weights and hard constraints (CostWeights, priced by price()),
 /// how the cases combine, and the search stages run one after another, each starting from the
-/// best point so far (e.g. a global NLopt algorithm, then a local polish).
+/// best point so far (e.g. a global NLopt algorithm, then a local polish). A stage's algorithm is
+/// a derivative-free NLopt one (minimize_bounded), "ipopt_fd" (minimize_ipopt on the same cost
+/// with central-difference gradients) or "ceres_lm" (minimize_least_squares on case 0's
+/// ErrorSeries; only with one case or nominal_only). "ipopt" needs an exact gradient that a
+/// target does not provide: refused.
 struct TargetTuning {
   CostWeights weights;
   /// Per-case max |u| limits (case order), e.g. the paper's controller's own max |u| on each case,
@@ -91,7 +108,13 @@ struct TargetOutcome {
 };
 
 /// Validates the target's parameters and start, then runs the stages. Throws
-/// std::invalid_argument("FIELD: reason") for an invalid set-up.
+/// std::invalid_argument("FIELD: reason") for an invalid set-up (e.g. "tuning.algorithm: ..." for
+/// ceres_lm on several priced cases or on a target that records no ErrorSeries).
+///
+/// ipopt_fd and ceres_lm take the stage's max_evaluations, checkpoint and stop_requested; they
+/// report progress after every evaluation; max_seconds, seed, initial_step and
+/// relative_tolerance are NLopt's only. A ceres_lm stage's history records (1/2)|r|^2, its
+/// result is ranked by the target's cost like every other stage's.
 TargetOutcome tune_target(const TuningTarget& target, const TargetTuning& settings);
 
 }  // namespace afc::tuning

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "afc/design/sim/scenario.hpp"
 #include "afc/runtime/schemes/hinf_tracking.hpp"
@@ -30,9 +31,17 @@ class PsiTrackingMeter {
     itae_ += t * std::abs(e) * sample_time_;
     if (t >= transient_)
       after_transient_ = std::max(after_transient_, std::abs(e));
+    if (record_every_ > 0 && samples_ % record_every_ == 0)
+      recorded_.push_back(e);
     ++samples_;
     controller_.step(x, r, u);
   }
+  /// Keep e of every k-th sample (0: none), e.g. at the rows of the simulator's trace
+  /// (SimulationOptions::trace_every).
+  void record_every(long k) { record_every_ = k; }
+  /// e = psi - psi_m at samples 0, k, 2k, ... of record_every(k).
+  const std::vector<double>& recorded_errors() const { return recorded_; }
+
   std::uint32_t faults() const { return controller_.faults(); }
   Eigen::Index parameter_block_count() const { return controller_.parameter_block_count(); }
   double consequent_norm(Eigen::Index k) const { return controller_.consequent_norm(k); }
@@ -50,6 +59,8 @@ class PsiTrackingMeter {
   runtime::HInfinityTrackingController& controller_;
   double sample_time_, transient_;
   long samples_ = 0;
+  long record_every_ = 0;
+  std::vector<double> recorded_;
   double ise_ = 0.0, iae_ = 0.0, itae_ = 0.0, after_transient_ = 0.0;
 };
 
