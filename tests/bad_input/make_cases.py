@@ -431,11 +431,18 @@ scheme_tune("scheme_tune_unknown_key", "unknown or missing key", "mimo_regularis
             "a misspelt key of the frozen file's controller object",
             where="eta_00:")
 scheme_tune("scheme_tune_gradient_algorithm", "range", "mimo_regularised_fuzzy",
-            "algorithm: LN_BOBYQA", "algorithm: ipopt_fd",
-            "tuning.algorithm: scheme mimo_regularised_fuzzy is tuned by derivative-free NLopt "
-            "searches only",
-            "a back end tune_target does not run",
-            where="algorithm: ipopt_fd")
+            "algorithm: LN_BOBYQA", "algorithm: ipopt",
+            "tuning.algorithm: ipopt needs the exact gradient of the simulated cost, which afc "
+            "computes for gp_robust_fnn only",
+            "ipopt's exact gradient for a scheme that has none (ipopt_fd is named instead)",
+            where="algorithm: ipopt")
+scheme_tune("scheme_tune_least_squares_with_cases", "range", "mimo_regularised_fuzzy",
+            "algorithm: LN_BOBYQA\n", "algorithm: ceres_lm\n"
+            "  scenarios: {cases: [{name: heavy, plant: {me: 2.4}}]}\n",
+            "tuning.algorithm: ceres_lm fits the nominal case's error series; it does not price "
+            "tuning.scenarios",
+            "ceres_lm (one run's error series) with a scenario set to price",
+            where="algorithm: ceres_lm")
 
 # --- Frozen files (base/*.afc.json) for afc verify / simulate / export -------------------------
 

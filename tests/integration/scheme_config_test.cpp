@@ -137,28 +137,89 @@ TEST(SchemeConfig, HinfTrackingRunsOnAnEquationsPlantWithRelativeDegreesTwoAndOn
       << error_of(swapped);
 }
 
-TEST(SchemeConfig, ShortTuneVerifiesAndReplaysToTheTunedCost) {
-  const test::ScratchDir scratch("scheme-tune");
+// Tunes the printed hybrid_petri_fnn defaults (0.5 s scenario) with `algorithm` and a budget of
+// `evaluations`, then checks what every back end must give: afc verify accepts the file, afc
+// simulate replays it to the recorded tuned cost bit for bit, the tuned cost is at most the start
+// cost, and the provenance and summary name the algorithm that ran. Returns the frozen file.
+nlohmann::json tune_checked(const std::string& algorithm, int evaluations) {
+  const test::ScratchDir scratch("scheme-tune-" + algorithm);
   std::string text = short_defaults("hybrid_petri_fnn", "0.5");
-  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 6");
+  text = replaced(text, "algorithm: LN_BOBYQA", "algorithm: " + algorithm);
+  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"),
+                            "max_evaluations: " + std::to_string(evaluations));
   const auto config = scratch.path() / "tune.yaml";
   test::write_text(config, text);
   const auto out = scratch.path() / "out";
   const test::CommandResult r =
       test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto params = out / "params.afc.json";
   const test::CommandResult v = test::run_afc("verify '" + params.string() + "'", scratch);
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   const nlohmann::json frozen = nlohmann::json::parse(test::read_text(params));
-  const double tuned = frozen.at("provenance").at("tuned_cost").get<double>();
-  EXPECT_LE(tuned, frozen.at("provenance").at("start_cost").get<double>());
+  const nlohmann::json& provenance = frozen.at("provenance");
+  const double tuned = provenance.at("tuned_cost").get<double>();
+  EXPECT_LE(tuned, provenance.at("start_cost").get<double>());
   EXPECT_EQ(replay_frozen_file(params.string(), false).cost, tuned);
   const test::CommandResult s = test::run_afc("simulate '" + params.string() + "'", scratch);
   EXPECT_EQ(s.exit_code, 0) << s.err;
   char printed[64];
   std::snprintf(printed, sizeof printed, "%.17g", tuned);
   EXPECT_NE(s.out.find(printed), std::string::npos) << s.out << "\nwanted " << printed;
+  EXPECT_EQ(provenance.at("stages").size(), 1u);
+  EXPECT_EQ(provenance.at("stages")[0].at("algorithm"), algorithm);
+  EXPECT_NE(test::read_text(out / "summary.txt").find("stage 1: " + algorithm + ", "),
+            std::string::npos);
+  return frozen;
+}
+
+TEST(SchemeConfig, ShortTuneVerifiesAndReplaysToTheTunedCost) {
+  tune_checked("LN_BOBYQA", 6);
+}
+
+TEST(SchemeConfig, IpoptFdTuneVerifiesAndReplaysToTheTunedCost) {
+  // Ipopt counts its finite-difference probes: 2 n = 4 per gradient, inside the budget.
+  const nlohmann::json frozen = tune_checked("ipopt_fd", 11);
+  const nlohmann::json& stage = frozen.at("provenance").at("stages")[0];
+  EXPECT_LE(stage.at("evaluations").get<int>(), 11);
+  EXPECT_GT(stage.at("evaluations").get<int>(), 1);
+}
+
+TEST(SchemeConfig, CeresLmTuneVerifiesAndReplaysToTheTunedCost) {
+  const nlohmann::json frozen = tune_checked("ceres_lm", 11);
+  EXPECT_GT(frozen.at("provenance").at("stages")[0].at("evaluations").get<int>(), 1);
+}
+
+TEST(SchemeConfig, ErrorSeriesSamplesTheCostsIntegrands) {
+  // What ceres_lm fits: spacing * sum e^2 is a Riemann sum of the ISE the cost prices (for
+  // hinf_tracking that of psi - psi_m, not of the trace's r - theta) and spacing * sum u^2 one of
+  // the control energy, on the trace's grid (every 10th controller sample).
+  for (const char* scheme : kSchemes) {
+    const TuneConfig config = parse_tune_config(default_scheme_config(scheme), "series.yaml");
+    const auto target = make_config_target(config);
+    const tuning::CaseRun run = target->run_case(target->initial_values(), 0, true);
+    const tuning::ErrorSeries& s = run.series;
+    ASSERT_FALSE(s.errors.empty()) << scheme;
+    EXPECT_EQ(s.spacing, 10 * run.sample_time) << scheme;
+    // One error per tracked output and one input per plant input at every trace row.
+    const std::size_t rows = run.trace.rows.size();
+    const auto inputs = static_cast<std::size_t>(config.problem.plant->input_dimension());
+    EXPECT_EQ(s.errors.size(), rows * (std::string(scheme) == "hybrid_petri_fnn" ||
+                                               std::string(scheme) == "hinf_tracking"
+                                           ? 1u
+                                           : 2u))
+        << scheme;
+    EXPECT_EQ(s.inputs.size(), rows * inputs) << scheme;
+    double ise = 0.0, energy = 0.0;
+    for (double e : s.errors)
+      ise += s.spacing * e * e;
+    for (double u : s.inputs)
+      energy += s.spacing * u * u;
+    std::printf("%s: series ise %.6g, cost ise %.6g; series energy %.6g, energy %.6g\n", scheme,
+                ise, run.metrics.ise, energy, run.metrics.control_energy);
+    EXPECT_NEAR(ise, run.metrics.ise, 0.1 * run.metrics.ise) << scheme;
+    EXPECT_NEAR(energy, run.metrics.control_energy, 0.1 * run.metrics.control_energy) << scheme;
+  }
 }
 
 TEST(SchemeConfig, PrintDefaultsTakesTheScheme) {
@@ -201,11 +262,29 @@ TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
             std::string::npos)
       << error_of(on_pendulum);
 
-  const std::string ipopt = replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ipopt_fd");
-  EXPECT_NE(error_of(ipopt).find("tuning.algorithm: scheme mimo_regularised_fuzzy is tuned by "
-                                 "derivative-free NLopt searches only"),
+  // ipopt's exact gradient is gp_robust_fnn's; the message names the alternative.
+  const std::string ipopt = replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ipopt");
+  EXPECT_NE(error_of(ipopt).find("tuning.algorithm: ipopt needs the exact gradient of the "
+                                 "simulated cost, which afc computes for gp_robust_fnn only"),
             std::string::npos)
       << error_of(ipopt);
+  EXPECT_NE(error_of(ipopt).find("scheme mimo_regularised_fuzzy is tuned by ipopt_fd (Ipopt with "
+                                 "central-difference gradients)"),
+            std::string::npos)
+      << error_of(ipopt);
+  for (const char* accepted : {"ipopt_fd", "ceres_lm"}) {
+    const std::string text =
+        replaced(mimo, "algorithm: LN_BOBYQA", std::string("algorithm: ") + accepted);
+    EXPECT_EQ(error_of(text), "(no error)") << accepted;
+  }
+  // ceres_lm fits one run's error series: not with further cases.
+  const std::string lm_cases =
+      replaced(replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ceres_lm"), "  parameters:\n",
+               "  scenarios: {cases: [{name: heavy, plant: {me: 2.4}}]}\n  parameters:\n");
+  EXPECT_NE(error_of(lm_cases).find("tuning.algorithm: ceres_lm fits the nominal case's error "
+                                    "series; it does not price tuning.scenarios"),
+            std::string::npos)
+      << error_of(lm_cases);
   const std::string short_name =
       replaced(mimo, "{name: controller.eta_f,", "{name: learning_rate,");
   EXPECT_NE(error_of(short_name).find("tunes fields of the controller section by their path"),

@@ -62,7 +62,7 @@ controller:
 # The search: one derivative-free NLopt stage over path tunables of the controller
 # section (any numeric field, e.g. controller.lambda[0]).
 tuning:
-  algorithm: ipopt_fd
+  algorithm: ipopt
   max_evaluations: 30
   # The cost: ise_weight ISE + effort_weight mean u^2, plus penalties (docs/config.md).
   cost: {ise_weight: 1.0, effort_weight: 0.0}
