@@ -226,6 +226,8 @@ int main(int argc, char** argv) {
       "example's tune file (format afc-tune-example, examples/*/tune.yaml). Configs of the\n"
       "schemes other than gp_robust_fnn, and tune files, log each stage in\n"
       "OUT/checkpoint-stageK.jsonl and write OUT/trace_start.csv (trace_paper.csv) as well.\n"
+      "tuning.algorithm (afc list): an NLopt algorithm, ipopt_fd or ceres_lm for every scheme;\n"
+      "ipopt (exact gradients) for gp_robust_fnn only.\n"
       "Exit code 0: tuned; 1: failure; 2: bad input (error: FILE:LINE:COLUMN: FIELD: reason).\n"
       "Example: afc tune examples/seed000_pendulum/tune.yaml --out out");
   tune->add_option("config", config, "tuning configuration (YAML, format afc-tune)")->required();

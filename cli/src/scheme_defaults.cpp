@@ -338,8 +338,10 @@ std::string default_scheme_config(const std::string& scheme) {
     << d.extra;
   write_mapping(y, config_controller(d.file), "  ", controller_comments());
   y << "\n"
-       "# The search: one derivative-free NLopt stage over path tunables of the controller\n"
-       "# section (any numeric field, e.g. controller.lambda[0]).\n"
+       "# The search: one stage over path tunables of the controller section (any numeric\n"
+       "# field, e.g. controller.lambda[0]). algorithm: a derivative-free NLopt algorithm\n"
+       "# (LN_*, GN_*; afc list), ipopt_fd (Ipopt, central-difference gradients) or ceres_lm\n"
+       "# (Levenberg-Marquardt on the nominal run's tracking errors; no scenarios).\n"
     << d.tuning;
   return y.str();
 }

@@ -215,9 +215,9 @@ TEST(SchemeConfig, ErrorSeriesSamplesTheCostsIntegrands) {
       ise += s.spacing * e * e;
     for (double u : s.inputs)
       energy += s.spacing * u * u;
-    std::printf("%s: series ise %.6g, cost ise %.6g; series energy %.6g, energy %.6g\n", scheme,
-                ise, run.metrics.ise, energy, run.metrics.control_energy);
-    EXPECT_NEAR(ise, run.metrics.ise, 0.1 * run.metrics.ise) << scheme;
+    // Measured: within 3 % (ise) and 8 % (energy) on the defaults; the trace's r - theta of
+    // hinf_tracking would be off by orders of magnitude.
+    EXPECT_NEAR(ise, run.metrics.ise, 0.05 * run.metrics.ise) << scheme;
     EXPECT_NEAR(energy, run.metrics.control_energy, 0.1 * run.metrics.control_energy) << scheme;
   }
 }

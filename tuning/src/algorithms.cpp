@@ -12,9 +12,12 @@ namespace afc::tuning {
 const std::vector<TuningAlgorithm>& gradient_tuning_algorithms() {
   static const std::vector<TuningAlgorithm> kBackEnds = {
       {"ipopt", false,
-       "Ipopt with the exact pathwise gradient of the simulated cost (forward-mode AD)"},
-      {"ipopt_fd", false, "Ipopt with its own finite-difference gradients"},
-      {"ceres_lm", false, "Ceres Levenberg-Marquardt on the nominal run's error series"},
+       "Ipopt with the exact pathwise gradient of the simulated cost (forward-mode AD; "
+       "gp_robust_fnn only)"},
+      {"ipopt_fd", false, "Ipopt with its own finite-difference gradients (every scheme)"},
+      {"ceres_lm", false,
+       "Ceres Levenberg-Marquardt on the nominal run's error series (every scheme; no "
+       "scenarios)"},
   };
   return kBackEnds;
 }

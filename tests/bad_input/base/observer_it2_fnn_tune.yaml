@@ -67,8 +67,10 @@ controller:
   # Lower end of the g weights' box (> 0: g_hat > 0).
   weight_g_min: 0.3
 
-# The search: one derivative-free NLopt stage over path tunables of the controller
-# section (any numeric field, e.g. controller.lambda[0]).
+# The search: one stage over path tunables of the controller section (any numeric
+# field, e.g. controller.lambda[0]). algorithm: a derivative-free NLopt algorithm
+# (LN_*, GN_*; afc list), ipopt_fd (Ipopt, central-difference gradients) or ceres_lm
+# (Levenberg-Marquardt on the nominal run's tracking errors; no scenarios).
 tuning:
   algorithm: LN_BOBYQA
   max_evaluations: 30

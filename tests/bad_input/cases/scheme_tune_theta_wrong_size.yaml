@@ -59,8 +59,10 @@ controller:
   # number, one row (every rule) or the full matrix.
   theta_g0: [1.0,0.0,0.0,1.0]
 
-# The search: one derivative-free NLopt stage over path tunables of the controller
-# section (any numeric field, e.g. controller.lambda[0]).
+# The search: one stage over path tunables of the controller section (any numeric
+# field, e.g. controller.lambda[0]). algorithm: a derivative-free NLopt algorithm
+# (LN_*, GN_*; afc list), ipopt_fd (Ipopt, central-difference gradients) or ceres_lm
+# (Levenberg-Marquardt on the nominal run's tracking errors; no scenarios).
 tuning:
   algorithm: LN_BOBYQA
   max_evaluations: 30

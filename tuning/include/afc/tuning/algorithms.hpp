@@ -13,8 +13,9 @@ struct TuningAlgorithm {
   std::string description;  ///< one line
 };
 
-/// The gradient-based back ends of afc-tune configs (gp_robust_fnn only): ipopt, ipopt_fd,
-/// ceres_lm. Like the NLopt ones they write the checkpoint log and resume from it.
+/// The gradient-based back ends of afc-tune configs: ipopt (gp_robust_fnn only: the exact
+/// gradient is its tuner's), ipopt_fd and ceres_lm (every scheme; the four frozen as given through
+/// tune_target). Like the NLopt ones they write the checkpoint log and resume from it.
 const std::vector<TuningAlgorithm>& gradient_tuning_algorithms();
 
 /// Every derivative-free NLopt algorithm this NLopt has (is_derivative_free_algorithm), in
