@@ -236,10 +236,13 @@ ExampleTuneRun tune_target_to_directory(const tuning::TuningTarget& target,
   }
   nlohmann::json stages = nlohmann::json::array();
   for (std::size_t k = 0; k < o.stages.size(); ++k) {
-    stages.push_back({{"algorithm", settings.stages[k].algorithm},
-                      {"seed", settings.stages[k].seed},
-                      {"evaluations", o.stages[k].evaluations},
-                      {"stop_reason", o.stages[k].stop_reason}});
+    nlohmann::json stage = {{"algorithm", settings.stages[k].algorithm},
+                            {"evaluations", o.stages[k].evaluations},
+                            {"stop_reason", o.stages[k].stop_reason}};
+    // NLopt's stochastic algorithms use the seed; ipopt_fd and ceres_lm are deterministic.
+    if (tuning::is_derivative_free_algorithm(settings.stages[k].algorithm))
+      stage["seed"] = settings.stages[k].seed;
+    stages.push_back(stage);
   }
   frozen.provenance = job.provenance;
   frozen.provenance.update(nlohmann::json{{"tool", "afc tune"},

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -78,9 +79,23 @@ struct Counted {
   int costs = 0, gradients = 0, constraints = 0, residuals = 0;
 };
 
+// Raises `flag` at the `at`-th call it is told of (a signal arriving during that evaluation).
+struct StopAt {
+  std::atomic<bool>* flag = nullptr;
+  int at = 0;
+  int calls = 0;
+  void call() {
+    if (flag != nullptr && ++calls == at)
+      flag->store(true);
+  }
+};
+
 // Ipopt with the constraint offset <= 0.1 (active at the solution), exact or FD gradients.
-SearchResult run_ipopt(bool exact, const std::string& log, bool resume, Counted& n) {
+SearchResult run_ipopt(bool exact, const std::string& log, bool resume, Counted& n,
+                       StopAt* stop = nullptr) {
   IpoptOptions o;
+  if (stop != nullptr)
+    o.stop_requested = stop->flag;
   o.max_evaluations = 400;
   o.checkpoint.path = log;
   o.checkpoint.resume = resume;
@@ -100,24 +115,31 @@ SearchResult run_ipopt(bool exact, const std::string& log, bool resume, Counted&
   }
   return minimize_ipopt(
       parameters(), kStart,
-      [&n](const std::vector<double>& x) {
+      [&n, stop](const std::vector<double>& x) {
         ++n.costs;
+        if (stop != nullptr)
+          stop->call();
         return bowl(x);
       },
       gradient, o);
 }
 
 // Levenberg-Marquardt fitting y = gain exp(-t / rate) + offset at 40 samples.
-SearchResult run_least_squares(const std::string& log, bool resume, Counted& n) {
+SearchResult run_least_squares(const std::string& log, bool resume, Counted& n,
+                               StopAt* stop = nullptr) {
   LeastSquaresOptions o;
+  if (stop != nullptr)
+    o.stop_requested = stop->flag;
   o.max_evaluations = 300;
   o.checkpoint.path = log;
   o.checkpoint.resume = resume;
   o.checkpoint.source_sha256 = "feed";
   return minimize_least_squares(
       parameters(), kStart,
-      [&n](const std::vector<double>& x) {
+      [&n, stop](const std::vector<double>& x) {
         ++n.residuals;
+        if (stop != nullptr)
+          stop->call();
         std::vector<double> r(40);
         for (std::size_t k = 0; k < r.size(); ++k) {
           const double t = 2.0 * static_cast<double>(k);
@@ -130,11 +152,11 @@ SearchResult run_least_squares(const std::string& log, bool resume, Counted& n) 
 
 class GradientBackendResume : public ::testing::TestWithParam<const char*> {
  protected:
-  SearchResult run(const std::string& log, bool resume, Counted& n) const {
+  SearchResult run(const std::string& log, bool resume, Counted& n, StopAt* stop = nullptr) const {
     const std::string backend = GetParam();
     if (backend == "ceres_lm")
-      return run_least_squares(log, resume, n);
-    return run_ipopt(backend == "ipopt", log, resume, n);
+      return run_least_squares(log, resume, n, stop);
+    return run_ipopt(backend == "ipopt", log, resume, n, stop);
   }
 };
 
@@ -172,6 +194,32 @@ TEST_P(GradientBackendResume, ResumedFromAnyCutEqualsTheUninterruptedSearchBitFo
     const std::string again = read_text(cut);
     EXPECT_EQ(line_count(again), entries + 1);
   }
+}
+
+// A stop request (SIGINT in afc tune) during the 8th evaluation ends the search between
+// iterations, marked interrupted, having called the functions no more than the uninterrupted
+// search does up to there; a resume from its log then ends as the uninterrupted search, bit for
+// bit.
+TEST_P(GradientBackendResume, StopRequestEndsTheSearchAndAResumeFinishesIt) {
+  ScratchDir dir(std::string("backend-stop-") + GetParam());
+  Counted full_calls;
+  const SearchResult full = run("", false, full_calls);
+  std::atomic<bool> flag{false};
+  StopAt stop{&flag, 8};
+  Counted stopped_calls;
+  const SearchResult stopped = run(dir.file("stopped.jsonl"), false, stopped_calls, &stop);
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_EQ(stopped.stop_reason, "interrupted");
+  EXPECT_GE(stopped.evaluations, 8);
+  EXPECT_LT(stopped.evaluations, full.evaluations);
+  ASSERT_LE(stopped.history.size(), full.history.size());
+  for (std::size_t k = 0; k < stopped.history.size(); ++k)
+    EXPECT_EQ(stopped.history[k].values, full.history[k].values) << "evaluation " << k + 1;
+  EXPECT_FALSE(full.interrupted);
+  Counted resumed_calls;
+  const SearchResult resumed = run(dir.file("stopped.jsonl"), true, resumed_calls);
+  expect_identical(full, resumed);
+  EXPECT_FALSE(resumed.interrupted);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, GradientBackendResume,

@@ -192,6 +192,10 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
+    // A stop request ends the search here, between iterations: every call made so far is one the
+    // uninterrupted search makes too, so a resume from the log continues it exactly.
+    if (options_.stop_requested != nullptr && options_.stop_requested->load())
+      interrupted_ = true;
     return !budget_used_ && !interrupted_ && !error_;
   }
 
@@ -260,10 +264,6 @@ class UnitBoxProblem final : public Ipopt::TNLP {
   bool counted_cost(const std::vector<double>& u, double& c) {
     if (result_.evaluations >= options_.max_evaluations) {
       budget_used_ = true;
-      return false;
-    }
-    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
-      interrupted_ = true;  // refused like an evaluation past the budget
       return false;
     }
     const std::vector<double> values = values_of(u);

@@ -75,10 +75,6 @@ class ResidualEvaluator {
         budget_used_ = true;
         return false;
       }
-      if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
-        interrupted_ = true;  // refused like a trial point past the budget
-        return false;
-      }
       center_u_.clear();
       std::vector<double> r = evaluate(u, false);
       if (!finite_of_right_length(r))
@@ -156,6 +152,12 @@ class ResidualEvaluator {
   void hold(const std::vector<bool>& held) { held_ = held; }
 
   bool must_stop() const { return budget_used_ || interrupted_ || error_ != nullptr; }
+  /// Notes a stop request (LeastSquaresOptions::stop_requested); true when there is one.
+  bool poll_stop_request() {
+    if (options_.stop_requested != nullptr && options_.stop_requested->load())
+      interrupted_ = true;
+    return interrupted_;
+  }
   bool budget_used() const { return budget_used_; }
   bool interrupted() const { return interrupted_; }
   void rethrow_any() const {
@@ -239,10 +241,12 @@ class CentralDifferenceResidual final : public ceres::CostFunction {
 // letting Ceres' projected steps stall there.
 class StopWhenAsked final : public ceres::IterationCallback {
  public:
-  StopWhenAsked(const ResidualEvaluator& evaluator, const std::vector<double>& iterate)
+  StopWhenAsked(ResidualEvaluator& evaluator, const std::vector<double>& iterate)
       : evaluator_(evaluator), iterate_(iterate) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    if (evaluator_.must_stop())
+    // A stop request is taken here, between iterations: every call made so far is one the
+    // uninterrupted search makes too, so a resume from the log continues it exactly.
+    if (evaluator_.poll_stop_request() || evaluator_.must_stop())
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     if (evaluator_.pushes_out_of_a_bound(iterate_)) {
       bound_reached_ = true;
@@ -253,7 +257,7 @@ class StopWhenAsked final : public ceres::IterationCallback {
   bool bound_reached() const { return bound_reached_; }
 
  private:
-  const ResidualEvaluator& evaluator_;
+  ResidualEvaluator& evaluator_;
   const std::vector<double>& iterate_;  ///< updated by Ceres every iteration
   bool bound_reached_ = false;
 };

@@ -44,9 +44,10 @@ struct IpoptOptions {
   /// Pairs (s, y) kept by the limited-memory quasi-Newton (L-BFGS) Hessian approximation.
   int quasi_newton_memory = 6;
   std::vector<InequalityConstraint> constraints;
-  /// When it becomes true (e.g. set by a signal handler), the next cost evaluation is refused and
-  /// the search ends at the iteration in progress with stop_reason "interrupted", as the budget
-  /// does; the result is then marked interrupted.
+  /// When it becomes true (e.g. set by a signal handler), the search ends after the iteration in
+  /// progress (checked between iterations) with stop_reason "interrupted" and the best feasible
+  /// trial point so far; the result is marked interrupted. The calls made up to there are those
+  /// of the uninterrupted search, so a resume from the checkpoint log continues it exactly.
   const std::atomic<bool>* stop_requested = nullptr;
   /// The append-only log (checkpoint.hpp) of every call of the cost, the gradient and the
   /// constraints, and resume from it: Ipopt is deterministic given the same answers, so a resumed

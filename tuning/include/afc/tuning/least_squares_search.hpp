@@ -26,9 +26,10 @@ struct LeastSquaresOptions {
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
-  /// When it becomes true (e.g. set by a signal handler), the next trial point is refused and the
-  /// search ends with stop_reason "interrupted" and the best accepted iterate, as the budget does;
-  /// the result is then marked interrupted.
+  /// When it becomes true (e.g. set by a signal handler), the search ends after the iteration in
+  /// progress (checked between iterations) with stop_reason "interrupted" and the last accepted
+  /// iterate; the result is marked interrupted. The calls made up to there are those of the
+  /// uninterrupted search, so a resume from the checkpoint log continues it exactly.
   const std::atomic<bool>* stop_requested = nullptr;
   /// The append-only log (checkpoint.hpp) of every residual evaluation (the whole vector: about
   /// 25 bytes per residual and evaluation), and resume from it: Levenberg-Marquardt is
