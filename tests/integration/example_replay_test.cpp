@@ -18,16 +18,12 @@ namespace {
 
 // Tunes seed 002's example with 3 evaluations per stage into DIR/out.
 std::filesystem::path tiny_example_tune(const test::ScratchDir& scratch) {
-  std::string text =
-      io::read_file(test::source_path("examples/seed002_pendulum_alpha_sweep/tune.yaml"));
-  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 3");
-  const auto config = scratch.path() / "tune.yaml";
-  test::write_text(config, text);
-  const auto out = scratch.path() / "out";
-  const test::CommandResult r =
-      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return out;
+  const test::ScratchTune tune = test::tune_in_scratch(
+      scratch,
+      test::with_max_evaluations(
+          io::read_file(test::source_path("examples/seed002_pendulum_alpha_sweep/tune.yaml")), 3));
+  EXPECT_EQ(tune.result.exit_code, 0) << tune.result.err;
+  return tune.out;
 }
 
 double printed_cost(const std::string& out) {

@@ -4,7 +4,7 @@
 // that is no worse than the paper's values (the start competes in every stage).
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <set>
 
 #include "afc/examples/tuning_targets.hpp"
 #include "afc/io/atomic_file.hpp"
@@ -44,15 +44,12 @@ TEST(ExampleTune, EveryTuneFileStatesItsTargetsDefaultSettings) {
 
 TEST(ExampleTune, TinyBudgetRunWritesAVerifiedFileNoWorseThanThePaper) {
   const test::ScratchDir scratch("example-tune");
-  std::string text =
-      io::read_file(test::source_path("examples/seed002_pendulum_alpha_sweep/tune.yaml"));
-  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 3");
-  const auto config = scratch.path() / "tune.yaml";
-  test::write_text(config, text);
-  const auto out = scratch.path() / "out";
-  const test::CommandResult r =
-      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::ScratchTune tune = test::tune_in_scratch(
+      scratch,
+      test::with_max_evaluations(
+          io::read_file(test::source_path("examples/seed002_pendulum_alpha_sweep/tune.yaml")), 3));
+  ASSERT_EQ(tune.result.exit_code, 0) << tune.result.err;
+  const auto& out = tune.out;
   for (const char* f : {"params.afc.json", "summary.txt", "trace.csv", "trace_paper.csv",
                         "convergence.csv", "checkpoint-stage1.jsonl", "checkpoint-stage2.jsonl"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;

@@ -24,13 +24,12 @@ const char* const kChromium = "/usr/bin/chromium";
 const std::set<std::string> kTuneFigures = {"tracking", "error", "control", "parameters",
                                             "convergence"};
 
-// quick_tune.yaml with a 3-evaluation budget.
-fs::path tiny_tune_config(const test::ScratchDir& scratch) {
-  std::string text = io::read_file(test::source_path("tests/data/quick_tune.yaml"));
-  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"), "max_evaluations: 3");
-  const fs::path config = scratch.path() / "tune.yaml";
-  test::write_text(config, text);
-  return config;
+// afc tune of quick_tune.yaml with a 3-evaluation budget (and `extra_args`) into SCRATCH/out.
+test::ScratchTune tiny_tune(const test::ScratchDir& scratch, const std::string& extra_args = "") {
+  return test::tune_in_scratch(
+      scratch,
+      test::with_max_evaluations(io::read_file(test::source_path("tests/data/quick_tune.yaml")), 3),
+      extra_args);
 }
 
 // True when the test may run the browser; skips (outside CI) or fails (in CI) otherwise.
@@ -124,10 +123,9 @@ void expect_every_figure_shown(const fs::path& page, const std::set<std::string>
 
 TEST(Report, TuneReportIsSelfContainedAndShowsEveryFigure) {
   const test::ScratchDir scratch("report-tune");
-  const fs::path config = tiny_tune_config(scratch), out = scratch.path() / "out";
-  const test::CommandResult r = test::run_afc(
-      "tune '" + config.string() + "' --out '" + out.string() + "' --report", scratch);
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const test::ScratchTune tune = tiny_tune(scratch, "--report");
+  ASSERT_EQ(tune.result.exit_code, 0) << tune.result.out << tune.result.err;
+  const fs::path& out = tune.out;
   for (const auto& name : kTuneFigures) {
     EXPECT_TRUE(fs::exists(out / (name + ".svg"))) << name;
     EXPECT_TRUE(fs::exists(out / (name + ".png"))) << name;
@@ -147,10 +145,9 @@ TEST(Report, TuneReportIsSelfContainedAndShowsEveryFigure) {
 
 TEST(Report, SimulateReportOfTheTunedFileShowsEveryFigure) {
   const test::ScratchDir scratch("report-simulate");
-  const fs::path config = tiny_tune_config(scratch), out = scratch.path() / "out";
-  ASSERT_EQ(test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch)
-                .exit_code,
-            0);
+  const test::ScratchTune tune = tiny_tune(scratch);
+  ASSERT_EQ(tune.result.exit_code, 0) << tune.result.err;
+  const fs::path& out = tune.out;
   const fs::path report = scratch.path() / "replay";
   const test::CommandResult r = test::run_afc(
       "simulate '" + (out / "params.afc.json").string() + "' --report '" + report.string() + "'",

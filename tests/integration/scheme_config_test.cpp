@@ -143,16 +143,13 @@ TEST(SchemeConfig, HinfTrackingRunsOnAnEquationsPlantWithRelativeDegreesTwoAndOn
 // cost, and the provenance and summary name the algorithm that ran. Returns the frozen file.
 nlohmann::json tune_checked(const std::string& algorithm, int evaluations) {
   const test::ScratchDir scratch("scheme-tune-" + algorithm);
-  std::string text = short_defaults("hybrid_petri_fnn", "0.5");
-  text = replaced(text, "algorithm: LN_BOBYQA", "algorithm: " + algorithm);
-  text = std::regex_replace(text, std::regex("max_evaluations: [0-9]+"),
-                            "max_evaluations: " + std::to_string(evaluations));
-  const auto config = scratch.path() / "tune.yaml";
-  test::write_text(config, text);
-  const auto out = scratch.path() / "out";
-  const test::CommandResult r =
-      test::run_afc("tune '" + config.string() + "' --out '" + out.string() + "'", scratch);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const test::ScratchTune tune = test::tune_in_scratch(
+      scratch,
+      test::with_max_evaluations(replaced(short_defaults("hybrid_petri_fnn", "0.5"),
+                                          "algorithm: LN_BOBYQA", "algorithm: " + algorithm),
+                                 evaluations));
+  EXPECT_EQ(tune.result.exit_code, 0) << tune.result.err;
+  const auto& out = tune.out;
   const auto params = out / "params.afc.json";
   const test::CommandResult v = test::run_afc("verify '" + params.string() + "'", scratch);
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;

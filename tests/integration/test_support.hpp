@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -57,6 +58,34 @@ inline CommandResult run_afc(const std::string& args, const ScratchDir& scratch)
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// `text` with every "max_evaluations: N" set to `evaluations` (a small budget for a test run).
+inline std::string with_max_evaluations(const std::string& text, int evaluations) {
+  return std::regex_replace(text, std::regex("max_evaluations: [0-9]+"),
+                            "max_evaluations: " + std::to_string(evaluations));
+}
+
+/// An `afc tune` run in a scratch directory: the config it read, the directory it wrote and what
+/// it printed.
+struct ScratchTune {
+  std::filesystem::path config;  ///< SCRATCH/tune.yaml
+  std::filesystem::path out;     ///< SCRATCH/out
+  CommandResult result;
+};
+
+/// Writes `config_text` to SCRATCH/tune.yaml and runs `afc tune` on it with --out SCRATCH/out and
+/// `extra_args` (already shell-quoted, e.g. "--report").
+inline ScratchTune tune_in_scratch(const ScratchDir& scratch, const std::string& config_text,
+                                   const std::string& extra_args = "") {
+  ScratchTune run;
+  run.config = scratch.path() / "tune.yaml";
+  run.out = scratch.path() / "out";
+  write_text(run.config, config_text);
+  run.result = run_afc("tune '" + run.config.string() + "' --out '" + run.out.string() + "'" +
+                           (extra_args.empty() ? "" : " " + extra_args),
+                       scratch);
+  return run;
 }
 
 inline std::string source_path(const std::string& relative) {
