@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -108,6 +109,28 @@ TEST(LeastSquaresSearch, BoundActiveAtTheSolution) {
   EXPECT_LT(std::abs(da), 1e-6);
   EXPECT_LT(std::abs(db), 1e-6);
   EXPECT_GT(dc, 0.1);
+}
+
+TEST(LeastSquaresSearch, WithABoundActiveNoPointIsEvaluatedTwiceAndTheBudgetHolds) {
+  // The active-set loop starts each solve with the Jacobian of the point the last one ended at
+  // and checks the gradient's signs there: those columns are kept, not probed again, and the
+  // columns of a coordinate held so far are probed only within the budget.
+  const ExponentialData data;
+  const auto residuals = [&](const Values& v) { return data.residuals(v); };
+  const SearchResult r =
+      minimize_least_squares(exponential_box(0.6), {1.0, 2.0, 1.0}, residuals, {});
+  ASSERT_NE(r.stop_reason.find("held on a bound: c"), std::string::npos) << r.stop_reason;
+  std::set<Values> seen;
+  for (const SearchRecord& record : r.history)
+    EXPECT_TRUE(seen.insert(record.values).second) << "evaluation " << record.evaluation;
+  for (int budget = 7; budget <= r.evaluations + 2; ++budget) {
+    LeastSquaresOptions o;
+    o.max_evaluations = budget;
+    const SearchResult cut =
+        minimize_least_squares(exponential_box(0.6), {1.0, 2.0, 1.0}, residuals, o);
+    EXPECT_LE(cut.evaluations, budget);
+    EXPECT_LE(cut.best_cost, cut.history.front().cost) << "budget " << budget;
+  }
 }
 
 TEST(LeastSquaresSearch, NonFiniteResidualsAreRejectedSteps) {

@@ -51,8 +51,8 @@ class ResidualEvaluator {
       throw std::invalid_argument("initial: the residuals are not finite at the initial values");
     residual_count_ = r.size();
     held_.assign(u.size(), false);
-    center_u_ = u;
-    center_r_ = r;
+    current_ = {u, r, std::vector<double>(r.size() * u.size(), 0.0),
+                std::vector<bool>(u.size(), false)};
     return r;
   }
 
@@ -60,29 +60,39 @@ class ResidualEvaluator {
 
   // r and optionally dr/du (row-major m x n) at u; false for a failed evaluation.
   bool evaluate_at(const double* unit, double* residuals, double* jacobian) {
-    return evaluate_at(unit, residuals, jacobian, held_);
+    return evaluate_at(unit, residuals, jacobian, held_, false);
   }
 
-  // As evaluate_at, with the columns of the `held` coordinates left zero (not probed).
+  // As evaluate_at, with the columns of the `held` coordinates left zero (not probed). With
+  // `refuse_past_budget`, false (budget used) rather than probe a column past the budget: for the
+  // active-set loop's sign check, whose columns of held coordinates are not covered by the
+  // affordability test of trial points.
   bool evaluate_at(const double* unit, double* residuals, double* jacobian,
-                   const std::vector<bool>& held) {
+                   const std::vector<bool>& held, bool refuse_past_budget) {
     const std::size_t n = parameters_.size();
     const std::vector<double> u(unit, unit + n);
-    if (u != center_u_) {
+    // The points evaluated last and before it are kept with their residuals and the Jacobian
+    // columns probed there: Ceres asks again for an unchanged point (each active-set solve starts
+    // with one; its final iterate may be the point before its last, rejected, trial), and the
+    // loop's sign check takes one more. Those are answered without evaluating again.
+    if (u == previous_.u)
+      std::swap(current_, previous_);
+    if (u != current_.u) {
       // A trial point is evaluated only when its Jacobian would be affordable too, so that an
       // accepted step never lacks one.
       if (result_.evaluations + 1 + 2 * static_cast<int>(n) > options_.max_evaluations) {
         budget_used_ = true;
         return false;
       }
-      center_u_.clear();
       std::vector<double> r = evaluate(u, false);
       if (!finite_of_right_length(r))
         return false;
-      center_u_ = u;
-      center_r_ = std::move(r);
+      previous_ = std::move(current_);
+      current_ = {u, std::move(r), std::vector<double>(residual_count_ * n, 0.0),
+                  std::vector<bool>(n, false)};
     }
-    std::copy(center_r_.begin(), center_r_.end(), residuals);
+    const std::vector<double>& center_r = current_.r;
+    std::copy(center_r.begin(), center_r.end(), residuals);
     if (jacobian == nullptr)
       return true;
     std::vector<double> probe = u;
@@ -92,9 +102,18 @@ class ResidualEvaluator {
           jacobian[k * n + i] = 0.0;
         continue;
       }
+      if (current_.known[i]) {
+        for (std::size_t k = 0; k < residual_count_; ++k)
+          jacobian[k * n + i] = current_.jacobian[k * n + i];
+        continue;
+      }
+      if (refuse_past_budget && result_.evaluations + 2 > options_.max_evaluations) {
+        budget_used_ = true;
+        return false;
+      }
       const double low = std::max(0.0, u[i] - kStep);
       const double high = std::min(1.0, u[i] + kStep);
-      std::vector<double> r_low = center_r_, r_high = center_r_;
+      std::vector<double> r_low = center_r, r_high = center_r;
       bool low_ok = true, high_ok = true;
       if (low < u[i]) {
         probe[i] = low;
@@ -117,21 +136,24 @@ class ResidualEvaluator {
       // the column is zero (the coordinate does not move in this step).
       double a = low, b = high;
       if (!low_ok) {
-        r_low = center_r_;
+        r_low = center_r;
         a = u[i];
       }
       if (!high_ok) {
-        r_high = center_r_;
+        r_high = center_r;
         b = u[i];
       }
-      for (std::size_t k = 0; k < residual_count_; ++k)
+      for (std::size_t k = 0; k < residual_count_; ++k) {
         jacobian[k * n + i] = b > a ? (r_high[k] - r_low[k]) / (b - a) : 0.0;
+        current_.jacobian[k * n + i] = jacobian[k * n + i];
+      }
+      current_.known[i] = true;
     }
     gradient_u_ = u;
     gradient_.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k < residual_count_; ++k)
-        gradient_[i] += center_r_[k] * jacobian[k * n + i];
+        gradient_[i] += center_r[k] * jacobian[k * n + i];
     }
     return true;
   }
@@ -206,8 +228,16 @@ class ResidualEvaluator {
   SearchResult& result_;
   std::size_t residual_count_ = 0;
   std::vector<bool> held_;
-  std::vector<double> center_u_;  ///< the last trial point (empty: none)
-  std::vector<double> center_r_;
+  // An evaluated point: its residuals and the Jacobian columns probed there (row-major m x n,
+  // valid where known).
+  struct Point {
+    std::vector<double> u;  ///< empty: none
+    std::vector<double> r;
+    std::vector<double> jacobian;
+    std::vector<bool> known;
+  };
+  Point current_;   ///< the last point evaluated successfully (the centre of the next Jacobian)
+  Point previous_;  ///< the one before it
   std::vector<double> gradient_u_;  ///< the point of the last Jacobian
   std::vector<double> gradient_;    ///< J^T r there (0 in held coordinates)
   bool has_best_ = false;
@@ -392,7 +422,8 @@ SearchResult minimize_least_squares(const std::vector<TunableParameter>& paramet
     if (!usable || evaluator.budget_used() || evaluator.interrupted())
       break;
     std::vector<double> r(m), jacobian(m * n);
-    if (!evaluator.evaluate_at(unit.data(), r.data(), jacobian.data(), std::vector<bool>(n, false)))
+    if (!evaluator.evaluate_at(unit.data(), r.data(), jacobian.data(), std::vector<bool>(n, false),
+                               /*refuse_past_budget=*/true))
       break;  // the budget allows no full Jacobian
     bool changed = false;
     for (std::size_t i = 0; i < n; ++i) {

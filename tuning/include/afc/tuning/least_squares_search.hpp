@@ -45,7 +45,8 @@ struct LeastSquaresOptions {
 ///
 /// The Jacobian dr/du is formed by central differences with the step h = cbrt(eps) in unit
 /// coordinates, the stencil cut to [0, 1] (one-sided at a bound) so r is never called outside
-/// the box. A residual vector with a non-finite entry makes that evaluation fail: at a trial
+/// the box. The residuals and Jacobian columns of the last two points evaluated are kept, so no
+/// point is evaluated twice when Ceres or the active-set loop below asks for it again. A residual vector with a non-finite entry makes that evaluation fail: at a trial
 /// point Levenberg-Marquardt treats it as a rejected step (and shrinks its trust region); in a
 /// Jacobian probe the difference falls back to the one-sided one on the other side.
 ///
