@@ -1,8 +1,9 @@
 // afc-tune configs of the four schemes frozen as given (cli/src/scheme_config.hpp): the printed
 // default config of each, read through the config route (derived Pc, Po, bt_p computed, initial
 // weights filled), gives exactly the seed example's C++ parameters and certificate; a short tune
-// writes a file that afc verify accepts and afc simulate replays to the tuned cost, bit for bit;
-// bad inputs name the field with its line and column.
+// with LN_BOBYQA, ipopt_fd or ceres_lm writes a file that afc verify accepts and afc simulate
+// replays to the tuned cost, bit for bit; the error series ceres_lm fits samples the cost's
+// integrands; bad inputs (ipopt among them) name the field with its line and column.
 #include "scheme_config.hpp"
 
 #include <gtest/gtest.h>

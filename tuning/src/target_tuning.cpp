@@ -152,7 +152,7 @@ SearchResult search_with_levenberg_marquardt(const TuningTarget& target,
                                              const std::vector<double>& start,
                                              const SearchOptions& stage) {
   const bool effort = settings.weights.effort > 0.0;
-  // The series' sizes, fixed by the first call (at `start`, where the target has proven valid).
+  // The series' sizes, fixed by the first call (at `start`: the best point so far, valid).
   std::size_t errors = 0, inputs = 0;
   bool sized = false;
   // The target's cost of every live evaluation, to rank the result without simulating it again.
@@ -164,10 +164,12 @@ SearchResult search_with_levenberg_marquardt(const TuningTarget& target,
     priced.emplace_back(values, e.cost);
     const ErrorSeries* s = e.valid ? &e.runs[0].series : nullptr;
     if (!sized) {
-      if (s == nullptr || s->errors.empty()) {
+      if (!e.valid)
+        throw std::invalid_argument("tuning.algorithm: ceres_lm's start is invalid: " + e.failure);
+      if (s->errors.empty()) {
         throw std::invalid_argument(
-            "tuning.algorithm: ceres_lm needs the tracking-error series of "
-            "a run, which the target " +
+            "tuning.algorithm: ceres_lm needs the tracking-error series "
+            "of a run, which the target " +
             target.name() + " does not record (use ipopt_fd)");
       }
       if (!(s->spacing > 0.0) || s->errors.size() < 2) {
