@@ -2,6 +2,7 @@
 // engine): fits the parameters to a residual vector such as a tracking-error time series.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct LeastSquaresOptions {
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
+  /// When it becomes true (e.g. set by a signal handler), the search ends after the iteration in
+  /// progress (checked between iterations) with stop_reason "interrupted" and the last accepted
+  /// iterate; the result is marked interrupted. The calls made up to there are those of the
+  /// uninterrupted search, so a resume from the checkpoint log continues it exactly.
+  const std::atomic<bool>* stop_requested = nullptr;
   /// The append-only log (checkpoint.hpp) of every residual evaluation (the whole vector: about
   /// 25 bytes per residual and evaluation), and resume from it: Levenberg-Marquardt is
   /// deterministic given the same residuals, so a resumed search is answered from the log while
@@ -39,7 +45,8 @@ struct LeastSquaresOptions {
 ///
 /// The Jacobian dr/du is formed by central differences with the step h = cbrt(eps) in unit
 /// coordinates, the stencil cut to [0, 1] (one-sided at a bound) so r is never called outside
-/// the box. A residual vector with a non-finite entry makes that evaluation fail: at a trial
+/// the box. The residuals and Jacobian columns of the last two points evaluated are kept, so no
+/// point is evaluated twice when Ceres or the active-set loop below asks for it again. A residual vector with a non-finite entry makes that evaluation fail: at a trial
 /// point Levenberg-Marquardt treats it as a rejected step (and shrinks its trust region); in a
 /// Jacobian probe the difference falls back to the one-sided one on the other side.
 ///
