@@ -17,9 +17,9 @@ namespace afc::design {
 namespace {
 
 // x1'' = u: with u held constant over a sample, x is quadratic in t and RK4 is exact.
-class DoubleIntegrator final : public SisoCompanionPlant {
+class UnitDoubleIntegrator final : public SisoCompanionPlant {
  public:
-  DoubleIntegrator() : SisoCompanionPlant(2) {}
+  UnitDoubleIntegrator() : SisoCompanionPlant(2) {}
   double f(const double*) const override { return 0.0; }
   double g(const double*) const override { return 1.0; }
 };
@@ -57,7 +57,7 @@ struct ClippedWave {
 };
 
 TEST(SimulatorMetrics, SaturationFractionOfASquareWaveIsItsDutyCycle) {
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   ClippedWave controller;
   Scenario s = scenario(10.0, 0.01);  // 1000 samples, 50 whole periods of 20
   s.divergence_bound = 1e9;
@@ -71,7 +71,7 @@ TEST(SimulatorMetrics, SaturationFractionOfASquareWaveIsItsDutyCycle) {
 TEST(SimulatorMetrics, SaturationFractionOfAClippedSine) {
   // |2 sin phi| > 1 on 2/3 of each period; sampled at N points per period the count differs
   // from 2 N / 3 by at most 2 per period.
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   ClippedWave controller;
   controller.square = false;
   controller.period_samples = 300;
@@ -106,7 +106,7 @@ struct PredictorFeedback {
 };
 
 TEST(SimulatorMetrics, ObserverErrorIsZeroWhenTheObserverStartsExact) {
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   PredictorFeedback controller;
   const SimulationResult r = simulate(plant, controller, scenario(5.0, 0.05));
   EXPECT_EQ(r.metrics.observer_samples, 100);
@@ -118,7 +118,7 @@ TEST(SimulatorMetrics, ObserverErrorOfAPositionOffsetStaysConstant) {
   // Started at x_hat = x + (d, 0): the predictor's error obeys e+ = Phi e, and Phi (d, 0) =
   // (d, 0), so ||x - x_hat|| = d at every sample: max = RMS = d.
   const double d = 0.25;
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   PredictorFeedback controller;
   controller.estimate = Eigen::Vector2d(1.0 + d, 0.0);
   const SimulationResult r = simulate(plant, controller, scenario(5.0, 0.05));
@@ -127,7 +127,7 @@ TEST(SimulatorMetrics, ObserverErrorOfAPositionOffsetStaysConstant) {
 }
 
 TEST(SimulatorMetrics, ControllersWithoutAnEstimateReportNoObserverError) {
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   ClippedWave controller;
   Scenario s = scenario(1.0, 0.01);
   s.divergence_bound = 1e9;
@@ -206,7 +206,7 @@ TEST(ReferenceModel, StaircaseDerivativesAreConsistent) {
 }
 
 TEST(ReferenceModel, ScenarioNeedsAnOrderCoveringTheRelativeDegree) {
-  DoubleIntegrator plant;  // relative degree 2: the controller reads r, r', r''
+  UnitDoubleIntegrator plant;  // relative degree 2: the controller reads r, r', r''
   Scenario s = scenario(1.0, 0.01);
   s.references = {Signal::reference_model({{0.0, 1.0}}, 2.0, 1)};
   EXPECT_NE(s.validate(plant).find("references[0].order"), std::string::npos) << s.validate(plant);
@@ -227,7 +227,7 @@ TEST(ReferenceModel, TracksThroughTheSimulator) {
     }
     std::uint32_t faults() const { return 0; }
   } controller;
-  DoubleIntegrator plant;
+  UnitDoubleIntegrator plant;
   Scenario s = scenario(4.0, 1e-3);
   s.initial_state = Eigen::Vector2d(0.0, 0.0);
   s.references = {Signal::reference_model({{0.0, 1.0}, {2.0, 0.0}}, 3.0, 3)};

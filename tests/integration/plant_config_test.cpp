@@ -253,7 +253,8 @@ std::string base_config() {
   return test::read_text(test::source_path("tests/bad_input/base/tune.yaml"));
 }
 
-std::string replaced(std::string text, const std::string& find, const std::string& with) {
+std::string with_first_occurrence_replaced(std::string text, const std::string& find,
+                                           const std::string& with) {
   const auto at = text.find(find);
   EXPECT_NE(at, std::string::npos) << find;
   return text.replace(at, find.size(), with);
@@ -295,16 +296,18 @@ TEST(ScenarioCases, ACaseIsTheBaseWithItsKeysReplaced) {
   ASSERT_EQ(cases.case_costs.size(), 3u);
 
   // The same plant and scenarios written as the base of configs without cases.
-  const TuneConfig heavy = parse(replaced(base_config(), "pole_mass: 0.1", "pole_mass: 0.2"));
-  std::string tilted_text = replaced(base_config(), "initial_state: [0.10471975511965977, 0.0]",
-                                     "initial_state: [0.2, 0.1]");
-  tilted_text = replaced(tilted_text,
-                         "reference: {shape: sine, amplitude: 0.10471975511965977, "
-                         "angular_frequency: 1.0}",
-                         "reference: {shape: sine, amplitude: 0.05, angular_frequency: 2.0}");
-  tilted_text =
-      replaced(tilted_text, "disturbance: {shape: sine, amplitude: 0.3, angular_frequency: 10.0}",
-               "disturbance: {shape: constant, offset: 0.5}");
+  const TuneConfig heavy =
+      parse(with_first_occurrence_replaced(base_config(), "pole_mass: 0.1", "pole_mass: 0.2"));
+  std::string tilted_text = with_first_occurrence_replaced(
+      base_config(), "initial_state: [0.10471975511965977, 0.0]", "initial_state: [0.2, 0.1]");
+  tilted_text = with_first_occurrence_replaced(
+      tilted_text,
+      "reference: {shape: sine, amplitude: 0.10471975511965977, "
+      "angular_frequency: 1.0}",
+      "reference: {shape: sine, amplitude: 0.05, angular_frequency: 2.0}");
+  tilted_text = with_first_occurrence_replaced(
+      tilted_text, "disturbance: {shape: sine, amplitude: 0.3, angular_frequency: 10.0}",
+      "disturbance: {shape: constant, offset: 0.5}");
   const TuneConfig tilted = parse(tilted_text);
   const tuning::Evaluation a = tuning::evaluate(heavy.problem, kStart);
   const tuning::Evaluation b = tuning::evaluate(tilted.problem, kStart);
@@ -317,9 +320,9 @@ TEST(ScenarioCases, ACaseIsTheBaseWithItsKeysReplaced) {
   // `disturbance: ~` removes the base's disturbance: the base without its disturbance line.
   const TuneConfig calm =
       parse(base_config() + "  scenarios:\n    cases:\n      - {name: calm, disturbance: ~}\n");
-  const TuneConfig undisturbed = parse(
-      replaced(base_config(),
-               "  disturbance: {shape: sine, amplitude: 0.3, angular_frequency: 10.0}\n", ""));
+  const TuneConfig undisturbed = parse(with_first_occurrence_replaced(
+      base_config(), "  disturbance: {shape: sine, amplitude: 0.3, angular_frequency: 10.0}\n",
+      ""));
   ASSERT_TRUE(calm.problem.variations.at(0).scenario.disturbances.empty());
   EXPECT_EQ(tuning::evaluate(calm.problem, kStart).case_costs.at(1),
             tuning::evaluate(undisturbed.problem, kStart).nominal_cost);
@@ -357,10 +360,10 @@ TEST(ScenarioCases, EquationPlantCasesOverrideConstants) {
   const std::string pendulum =
       "plant:\n  type: inverted_pendulum\n  cart_mass: 1.0\n  pole_mass: 0.1\n  half_length: "
       "0.5\n  gravity: 9.8\n";
-  const std::string base = replaced(base_config(), pendulum, plant);
+  const std::string base = with_first_occurrence_replaced(base_config(), pendulum, plant);
   const TuneConfig config = parse(
       base + "  scenarios:\n    cases:\n      - {name: heavy, plant: {constants: {m: 0.2}}}\n");
-  const TuneConfig heavy = parse(replaced(base, "m: 0.1,", "m: 0.2,"));
+  const TuneConfig heavy = parse(with_first_occurrence_replaced(base, "m: 0.1,", "m: 0.2,"));
   EXPECT_EQ(tuning::evaluate(config.problem, kStart).case_costs.at(1),
             tuning::evaluate(heavy.problem, kStart).nominal_cost);
   EXPECT_EQ(config.cases_json[0].at("plant"), heavy.plant_json);
@@ -410,15 +413,19 @@ TEST(PlantConfig, FlexibleJointCompanionTunesAndReplays) {
   const std::string pendulum =
       "  type: inverted_pendulum\n  cart_mass: 1.0\n  pole_mass: 0.1\n  half_length: 0.5\n  "
       "gravity: 9.8\n";
-  text = replaced(text, pendulum, "  type: flexible_joint_companion\n  stiffness: 1.5\n");
-  text = replaced(text, "initial_state: [0.10471975511965977, 0.0]",
-                  "initial_state: [0.1, 0.0, 0.0, 0.0]");
-  text = replaced(text, "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]",
-                  "lyapunov_q: [[10, 0, 0, 0], [0, 10, 0, 0], [0, 0, 10, 0], [0, 0, 0, 10]]");
-  text = replaced(text, "      - {min: -50.0, max: 50.0, sets: 2}\n",
-                  "      - {min: -1.0, max: 1.0, sets: 2}\n      - {min: -1.0, max: 1.0, sets: 2}\n"
-                  "      - {min: -50.0, max: 50.0, sets: 2}\n");
-  text = replaced(text, "radii: [30.0, 30.0, 30.0, 15.0]", "radii: [30, 30, 30, 30, 30, 15]");
+  text = with_first_occurrence_replaced(text, pendulum,
+                                        "  type: flexible_joint_companion\n  stiffness: 1.5\n");
+  text = with_first_occurrence_replaced(text, "initial_state: [0.10471975511965977, 0.0]",
+                                        "initial_state: [0.1, 0.0, 0.0, 0.0]");
+  text = with_first_occurrence_replaced(
+      text, "lyapunov_q: [[10.0, 0.0], [0.0, 10.0]]",
+      "lyapunov_q: [[10, 0, 0, 0], [0, 10, 0, 0], [0, 0, 10, 0], [0, 0, 0, 10]]");
+  text = with_first_occurrence_replaced(
+      text, "      - {min: -50.0, max: 50.0, sets: 2}\n",
+      "      - {min: -1.0, max: 1.0, sets: 2}\n      - {min: -1.0, max: 1.0, sets: 2}\n"
+      "      - {min: -50.0, max: 50.0, sets: 2}\n");
+  text = with_first_occurrence_replaced(text, "radii: [30.0, 30.0, 30.0, 15.0]",
+                                        "radii: [30, 30, 30, 30, 30, 15]");
   test::ScratchDir dir("flexible-joint");
   const std::string path = (dir.path() / "tune.yaml").string();
   test::write_text(path, text);
@@ -474,17 +481,19 @@ TEST(ScenarioCases, BadPlantsAndCasesAreRefusedWithTheirPlace) {
     EXPECT_NE(what.find(message), std::string::npos) << what;
   };
   // The base file's plant section starts on line 8; tuning ends on line 53.
-  expect_error(replaced(base, "type: inverted_pendulum", "type: inverted_pendulm"),
-               "t.yaml:9:3: plant.type: unknown plant type 'inverted_pendulm' (known: "
-               "inverted_pendulum, planar_arm, uniform_rod_arm, fixed_spring_pendulums, "
-               "moving_spring_pendulums, flexible_joint, flexible_joint_companion, gyroscope, "
-               "gyroscope_surrogate, parameter_drift, equations)");
-  expect_error(replaced(base, "pole_mass: 0.1", "pole_mass: -0.1"),
+  expect_error(
+      with_first_occurrence_replaced(base, "type: inverted_pendulum", "type: inverted_pendulm"),
+      "t.yaml:9:3: plant.type: unknown plant type 'inverted_pendulm' (known: "
+      "inverted_pendulum, planar_arm, uniform_rod_arm, fixed_spring_pendulums, "
+      "moving_spring_pendulums, flexible_joint, flexible_joint_companion, gyroscope, "
+      "gyroscope_surrogate, parameter_drift, equations)");
+  expect_error(with_first_occurrence_replaced(base, "pole_mass: 0.1", "pole_mass: -0.1"),
                "t.yaml:11:3: plant.pole_mass: must be > 0");
-  expect_error(replaced(base, "pole_mass: 0.1", "pole_mas: 0.1"),
+  expect_error(with_first_occurrence_replaced(base, "pole_mass: 0.1", "pole_mas: 0.1"),
                "t.yaml:11:3: plant.pole_mas: unknown key for plant type inverted_pendulum "
                "(expected one of: type, preset, cart_mass, pole_mass, half_length, gravity)");
-  expect_error(replaced(base, "  gravity: 9.8\n", "  gravity: 9.8\n  preset: seed001\n"),
+  expect_error(with_first_occurrence_replaced(base, "  gravity: 9.8\n",
+                                              "  gravity: 9.8\n  preset: seed001\n"),
                "t.yaml:14:3: plant.preset: unknown preset 'seed001' of plant type "
                "inverted_pendulum (known: seed000)");
   const std::string cases = base + "  scenarios:\n    cases:\n";  // the cases start on line 56
@@ -508,13 +517,14 @@ TEST(ScenarioCases, BadPlantsAndCasesAreRefusedWithTheirPlace) {
                "tuning.scenarios.cases[0].name: 'nominal' names the base plant and scenario");
   // A plant gp_robust_fnn cannot control.
   expect_error(
-      replaced(base, "type: inverted_pendulum", "type: planar_arm\n  m1: 1.0"),
+      with_first_occurrence_replaced(base, "type: inverted_pendulum",
+                                     "type: planar_arm\n  m1: 1.0"),
       "t.yaml:11:3: plant.cart_mass: unknown key for plant type planar_arm (expected one of: type, "
       "preset, m1, me, l1, lc1, lce, i1, ie, delta_e)");
   const std::string pendulum =
       "  type: inverted_pendulum\n  cart_mass: 1.0\n  pole_mass: 0.1\n  half_length: 0.5\n  "
       "gravity: 9.8\n";
-  expect_error(replaced(base, pendulum, "  type: planar_arm\n"),
+  expect_error(with_first_occurrence_replaced(base, pendulum, "  type: planar_arm\n"),
                "t.yaml:8:1: plant: gp_robust_fnn controls a companion-form plant with one input "
                "and one output");
 }

@@ -54,7 +54,7 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
+std::string with_first_replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos)
@@ -131,7 +131,7 @@ TEST(SchemeConfig, HinfTrackingRunsOnAnEquationsPlantWithRelativeDegreesTwoAndOn
   EXPECT_TRUE(std::isfinite(run.metrics.ise));
   // relative degrees [1, 2] put psi first: refused, naming the plant.
   const std::string swapped =
-      replaced(text, "relative_degrees: [2, 1]", "relative_degrees: [1, 2]");
+      with_first_replaced(text, "relative_degrees: [2, 1]", "relative_degrees: [1, 2]");
   EXPECT_NE(error_of(swapped).find("plant: hinf_tracking needs relative_degrees [2, 1]"),
             std::string::npos)
       << error_of(swapped);
@@ -173,9 +173,10 @@ TEST(SchemeConfig, PrintDefaultsTakesTheScheme) {
 
 TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
   const std::string observer = default_scheme_config("observer_it2_fnn");
-  const std::string with_pc = replaced(observer, "  lyapunov_q: {controller: 1.0, observer: 1.0}\n",
-                                       "  lyapunov_q: {controller: 1.0, observer: 1.0}\n"
-                                       "  Pc: [[1.0, 0.0], [0.0, 1.0]]\n");
+  const std::string with_pc =
+      with_first_replaced(observer, "  lyapunov_q: {controller: 1.0, observer: 1.0}\n",
+                          "  lyapunov_q: {controller: 1.0, observer: 1.0}\n"
+                          "  Pc: [[1.0, 0.0], [0.0, 1.0]]\n");
   EXPECT_NE(error_of(with_pc).find("controller.Pc: is computed by afc from kc and "
                                    "lyapunov_q.controller"),
             std::string::npos)
@@ -183,11 +184,12 @@ TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
   EXPECT_NE(error_of(with_pc).find("bad.yaml:"), std::string::npos);
 
   const std::string mimo = default_scheme_config("mimo_regularised_fuzzy");
-  const std::string wrong_theta = replaced(mimo, "theta_f0: 0.0", "theta_f0: [0.0, 0.0, 0.0]");
+  const std::string wrong_theta =
+      with_first_replaced(mimo, "theta_f0: 0.0", "theta_f0: [0.0, 0.0, 0.0]");
   EXPECT_NE(error_of(wrong_theta).find("controller.theta_f0: expected one number, one row of 2"),
             std::string::npos)
       << error_of(wrong_theta);
-  const std::string unknown = replaced(mimo, "  eta_0:", "  eta_00: 1.0\n  eta_0:");
+  const std::string unknown = with_first_replaced(mimo, "  eta_0:", "  eta_00: 1.0\n  eta_0:");
   EXPECT_NE(error_of(unknown).find("controller.eta_00"), std::string::npos) << error_of(unknown);
 
   // hinf_tracking's fixed state layout on a two-state plant.
@@ -201,13 +203,14 @@ TEST(SchemeConfig, BadInputsNameTheFieldWithItsPlace) {
             std::string::npos)
       << error_of(on_pendulum);
 
-  const std::string ipopt = replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ipopt_fd");
+  const std::string ipopt =
+      with_first_replaced(mimo, "algorithm: LN_BOBYQA", "algorithm: ipopt_fd");
   EXPECT_NE(error_of(ipopt).find("tuning.algorithm: scheme mimo_regularised_fuzzy is tuned by "
                                  "derivative-free NLopt searches only"),
             std::string::npos)
       << error_of(ipopt);
   const std::string short_name =
-      replaced(mimo, "{name: controller.eta_f,", "{name: learning_rate,");
+      with_first_replaced(mimo, "{name: controller.eta_f,", "{name: learning_rate,");
   EXPECT_NE(error_of(short_name).find("tunes fields of the controller section by their path"),
             std::string::npos)
       << error_of(short_name);
@@ -230,15 +233,16 @@ TEST(SchemeConfig, ARefusedCandidateIsAnInvalidCandidateNotACrash) {
 TEST(SchemeConfig, ScenarioCasesAreTheTargetsFurtherCases) {
   // Case 1 (the arm with a heavier end effector) runs exactly as a config whose own plant is it.
   const std::string base = short_defaults("mimo_regularised_fuzzy", "0.05");
-  const std::string with_case =
-      replaced(base, "  parameters:\n",
-               "  scenarios: {cases: [{name: heavy, plant: {me: 2.4}}], aggregate: worst}\n"
-               "  parameters:\n");
+  const std::string with_case = with_first_replaced(
+      base, "  parameters:\n",
+      "  scenarios: {cases: [{name: heavy, plant: {me: 2.4}}], aggregate: worst}\n"
+      "  parameters:\n");
   const TuneConfig config = parse_tune_config(with_case, "cases.yaml");
   const auto target = make_config_target(config);
   ASSERT_EQ(target->case_names(), (std::vector<std::string>{"nominal", "heavy"}));
   const TuneConfig heavy = parse_tune_config(
-      replaced(base, "  preset: seed004\n", "  preset: seed004\n  me: 2.4\n"), "heavy.yaml");
+      with_first_replaced(base, "  preset: seed004\n", "  preset: seed004\n  me: 2.4\n"),
+      "heavy.yaml");
   const auto alone = make_config_target(heavy);
   const std::vector<double> start = target->initial_values();
   EXPECT_EQ(target->run_case(start, 1, false).metrics.ise,
@@ -250,11 +254,12 @@ TEST(SchemeConfig, ScenarioCasesAreTheTargetsFurtherCases) {
 
 TEST(SchemeConfig, OneTunableMayDriveSeveralFields) {
   std::string text = short_defaults("mimo_regularised_fuzzy", "0.01");
-  text = replaced(text,
-                  "    - {name: \"controller.lambda[0]\", min: 5.0, max: 60.0, scale: log}\n"
-                  "    - {name: \"controller.lambda[1]\", min: 5.0, max: 60.0, scale: log}\n",
-                  "    - {name: lambda, paths: [\"controller.lambda[0]\", "
-                  "\"controller.lambda[1]\"], min: 5.0, max: 60.0, scale: log}\n");
+  text = with_first_replaced(
+      text,
+      "    - {name: \"controller.lambda[0]\", min: 5.0, max: 60.0, scale: log}\n"
+      "    - {name: \"controller.lambda[1]\", min: 5.0, max: 60.0, scale: log}\n",
+      "    - {name: lambda, paths: [\"controller.lambda[0]\", "
+      "\"controller.lambda[1]\"], min: 5.0, max: 60.0, scale: log}\n");
   const TuneConfig config = parse_tune_config(text, "tied.yaml");
   const auto target = make_config_target(config);
   ASSERT_EQ(target->parameters().size(), 2u);
@@ -263,7 +268,8 @@ TEST(SchemeConfig, OneTunableMayDriveSeveralFields) {
   const auto& p = std::get<runtime::MimoRegularisedFuzzyParams>(f.controller);
   EXPECT_EQ(p.lambda, Eigen::Vector2d(30.0, 30.0));
   // Tied fields must start equal.
-  const std::string unequal = replaced(text, "lambda: [25.0,25.0]", "lambda: [25.0,20.0]");
+  const std::string unequal =
+      with_first_replaced(text, "lambda: [25.0,25.0]", "lambda: [25.0,20.0]");
   EXPECT_NE(error_of(unequal).find("tied fields must start at one value"), std::string::npos)
       << error_of(unequal);
 }

@@ -174,7 +174,7 @@ TEST(GpRobustFnn, ValidationNamesTheParameter) {
 namespace afc::runtime {
 namespace {
 
-struct DiagonalModel {
+struct DiagonalArmModel {
   void drift(const double* x, double* f) const { f[0] = -x[0], f[1] = -x[2]; }
   void input_gain(const double*, double* g) const { g[0] = 2, g[1] = 0.5, g[2] = 0.1, g[3] = 1; }
 };
@@ -196,8 +196,8 @@ TEST(OtherSchemes, StepDoesNotAllocate) {
   p.epsbar_g = 0.2 * Eigen::Matrix2d::Ones();
   p.input_bound = 150.0;
   MimoRegularisedFuzzyController<double> mimo(p);
-  FeedbackLinearisation<DiagonalModel> baseline(DiagonalModel{}, Eigen::Vector2d(25, 25),
-                                                Eigen::Vector2d(15, 15));
+  FeedbackLinearisation<DiagonalArmModel> baseline(DiagonalArmModel{}, Eigen::Vector2d(25, 25),
+                                                   Eigen::Vector2d(15, 15));
   double x[4] = {0.5, 0.0, 0.25, 0.0};
   const double r[6] = {0.0, 1.0, 0.0, 0.0, 1.0, 0.0};
   double u[2];

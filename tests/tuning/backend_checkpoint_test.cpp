@@ -36,7 +36,7 @@ int line_count(const std::string& text) {
   return n;
 }
 
-void expect_identical(const SearchResult& a, const SearchResult& b) {
+void expect_identical_searches(const SearchResult& a, const SearchResult& b) {
   ASSERT_EQ(a.evaluations, b.evaluations);
   ASSERT_EQ(a.best_values.size(), b.best_values.size());
   for (std::size_t i = 0; i < a.best_values.size(); ++i)
@@ -55,15 +55,15 @@ void expect_identical(const SearchResult& a, const SearchResult& b) {
   }
 }
 
-std::vector<TunableParameter> parameters() {
+std::vector<TunableParameter> bowl_parameters() {
   return {{"gain", 0.1, 10.0, Scale::kLog},
           {"offset", -1.0, 1.0, Scale::kLinear},
           {"rate", 1.0, 1000.0, Scale::kLog}};
 }
-const std::vector<double> kStart = {1.0, 0.0, 10.0};
+const std::vector<double> kBowlStart = {1.0, 0.0, 10.0};
 
 // A smooth bowl with its minimum at (2, 0.3, 40), and its gradient in physical coordinates.
-double bowl(const std::vector<double>& x) {
+double backend_bowl(const std::vector<double>& x) {
   const double a = std::log(x[0] / 2.0), b = x[1] - 0.3, c = std::log(x[2] / 40.0);
   return a * a + 3.0 * b * b + c * c + 0.5 * a * c + 0.1 * std::sin(5.0 * b);
 }
@@ -99,10 +99,10 @@ SearchResult run_ipopt(bool exact, const std::string& log, bool resume, Counted&
     };
   }
   return minimize_ipopt(
-      parameters(), kStart,
+      bowl_parameters(), kBowlStart,
       [&n](const std::vector<double>& x) {
         ++n.costs;
-        return bowl(x);
+        return backend_bowl(x);
       },
       gradient, o);
 }
@@ -115,7 +115,7 @@ SearchResult run_least_squares(const std::string& log, bool resume, Counted& n) 
   o.checkpoint.resume = resume;
   o.checkpoint.source_sha256 = "feed";
   return minimize_least_squares(
-      parameters(), kStart,
+      bowl_parameters(), kBowlStart,
       [&n](const std::vector<double>& x) {
         ++n.residuals;
         std::vector<double> r(40);
@@ -145,7 +145,7 @@ TEST_P(GradientBackendResume, ResumedFromAnyCutEqualsTheUninterruptedSearchBitFo
   Counted full_calls;
   const SearchResult full = run(dir.file("full.jsonl"), false, full_calls);
   // Logging changes nothing.
-  expect_identical(unlogged, full);
+  expect_identical_searches(unlogged, full);
   const std::string text = read_text(dir.file("full.jsonl"));
   const int entries = line_count(text) - 1;
   ASSERT_GT(full.evaluations, 10);
@@ -163,7 +163,7 @@ TEST_P(GradientBackendResume, ResumedFromAnyCutEqualsTheUninterruptedSearchBitFo
     write_text(cut, head);
     Counted resumed_calls;
     const SearchResult resumed = run(cut, true, resumed_calls);
-    expect_identical(full, resumed);
+    expect_identical_searches(full, resumed);
     // The logged calls were answered from the log: only the rest ran.
     EXPECT_EQ(resumed_calls.costs + resumed_calls.gradients + resumed_calls.constraints +
                   resumed_calls.residuals,
@@ -221,8 +221,8 @@ TEST(GradientBackendCheckpoint, NonFiniteValuesReadBackAsTheyWere) {
   CheckpointHeader h;
   h.algorithm = "ceres_lm";
   h.max_evaluations = 5;
-  h.parameters = parameters();
-  h.initial = kStart;
+  h.parameters = bowl_parameters();
+  h.initial = kBowlStart;
   h.settings = "x";
   std::string text = checkpoint_header_line(h);
   for (int k = 1; k <= 3; ++k) {

@@ -36,7 +36,7 @@ IpoptOptions tight() {
 
 // The message of the std::invalid_argument `f` throws ("" if it throws none).
 template <typename F>
-std::string invalid_argument_message(F&& f) {
+std::string ipopt_invalid_argument_message(F&& f) {
   try {
     f();
   } catch (const std::invalid_argument& e) {
@@ -176,42 +176,43 @@ TEST(IpoptSearch, NonFiniteCostShortensTheStep) {
 TEST(IpoptSearch, RejectsBadInput) {
   const auto box = rosenbrock_box();
   const IpoptOptions o;
-  EXPECT_EQ(invalid_argument_message([&] { minimize_ipopt({}, {}, rosenbrock, nullptr, o); }),
+  EXPECT_EQ(ipopt_invalid_argument_message([&] { minimize_ipopt({}, {}, rosenbrock, nullptr, o); }),
             "parameters: nothing to tune");
-  EXPECT_EQ(invalid_argument_message([&] { minimize_ipopt(box, {0.0}, rosenbrock, nullptr, o); }),
-            "initial: 1 values for 2 parameters");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(
+      ipopt_invalid_argument_message([&] { minimize_ipopt(box, {0.0}, rosenbrock, nullptr, o); }),
+      "initial: 1 values for 2 parameters");
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(box, {0.0, 3.5}, rosenbrock, nullptr, o);
             }),
             "initial.y: 3.500000 is outside [-1.000000, 3.000000]");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt({{"k", 0.0, 1.0, Scale::kLog}}, {0.5}, rosenbrock, nullptr, o);
             }),
             "parameters.k: a log scale needs min > 0");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(box, {0.0, 0.0}, nullptr, nullptr, o);
             }),
             "cost: no function given");
   IpoptOptions bad = o;
   bad.max_evaluations = 0;
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(box, {0.0, 0.0}, rosenbrock, nullptr, bad);
             }),
             "max_evaluations: must be >= 1");
   bad = o;
   bad.tolerance = 0.0;
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(box, {0.0, 0.0}, rosenbrock, nullptr, bad);
             }),
             "tolerance: must be > 0");
   bad = o;
   bad.constraints.push_back({"limit", nullptr, nullptr});
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(box, {0.0, 0.0}, rosenbrock, nullptr, bad);
             }),
             "constraints.limit.value: no function given");
   // Found while searching: a gradient of the wrong length, and an exception from the cost.
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(ipopt_invalid_argument_message([&] {
               minimize_ipopt(
                   box, {0.0, 0.0}, rosenbrock, [](const Values&) { return Values{1.0}; }, o);
             }),

@@ -36,7 +36,7 @@ std::vector<TunableParameter> exponential_box(double c_lower = -1.0) {
 }
 
 template <typename F>
-std::string invalid_argument_message(F&& f) {
+std::string least_squares_invalid_argument_message(F&& f) {
   try {
     f();
   } catch (const std::invalid_argument& e) {
@@ -149,36 +149,38 @@ TEST(LeastSquaresSearch, RejectsBadInput) {
   const auto residuals = [&](const Values& v) { return data.residuals(v); };
   const auto box = exponential_box();
   const LeastSquaresOptions o;
-  EXPECT_EQ(invalid_argument_message([&] { minimize_least_squares({}, {}, residuals, o); }),
-            "parameters: nothing to tune");
-  EXPECT_EQ(invalid_argument_message([&] { minimize_least_squares(box, {1.0}, residuals, o); }),
+  EXPECT_EQ(
+      least_squares_invalid_argument_message([&] { minimize_least_squares({}, {}, residuals, o); }),
+      "parameters: nothing to tune");
+  EXPECT_EQ(least_squares_invalid_argument_message(
+                [&] { minimize_least_squares(box, {1.0}, residuals, o); }),
             "initial: 1 values for 3 parameters");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(box, {1.0, 20.0, 0.0}, residuals, o);
             }),
             "initial.b: 20.000000 is outside [0.010000, 10.000000]");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(box, {1.0, 1.0, 0.0}, nullptr, o);
             }),
             "residuals: no function given");
   LeastSquaresOptions small = o;
   small.max_evaluations = 6;
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(box, {1.0, 1.0, 0.0}, residuals, small);
             }),
             "max_evaluations: must be >= 1 + 2 n = 7 (the start and one Jacobian)");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(
                   box, {1.0, 1.0, 0.0}, [](const Values&) { return Values{std::nan("")}; }, o);
             }),
             "initial: the residuals are not finite at the initial values");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(
                   box, {1.0, 1.0, 0.0}, [](const Values&) { return Values{}; }, o);
             }),
             "residuals: the function returned no residuals");
   // Found while searching: a residual vector that changes length.
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(least_squares_invalid_argument_message([&] {
               minimize_least_squares(
                   box, {1.0, 1.0, 0.0},
                   [](const Values& v) {

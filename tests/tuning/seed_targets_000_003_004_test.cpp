@@ -28,7 +28,7 @@ namespace {
 
 using afc::examples::find_tuning_example;
 
-std::unique_ptr<afc::tuning::TuningTarget> make(const std::string& name) {
+std::unique_ptr<afc::tuning::TuningTarget> make_seed_target(const std::string& name) {
   return find_tuning_example(name).make_target();
 }
 
@@ -119,7 +119,7 @@ TEST(SeedTargets000, PaperValuesReproduceTheRobustnessReproductionsRobustRun) {
   const afc::design::SimulationResult reference =
       afc::design::simulate(plant, controller, seed000_scenario());
 
-  const auto target = make("seed000_pendulum");
+  const auto target = make_seed_target("seed000_pendulum");
   EXPECT_EQ(target->scheme(), "gp_robust_fnn");
   const afc::tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
   EXPECT_EQ(run.duration, 10.0);
@@ -134,7 +134,7 @@ TEST(SeedTargets000, PaperValuesReproduceTheRobustnessReproductionsRobustRun) {
 
 TEST(SeedTargets000, GenericCostEqualsTheSeed000TunersCost) {
   const afc::tuning::TuningProblem problem = seed000_problem();
-  const auto target = make("seed000_pendulum");
+  const auto target = make_seed_target("seed000_pendulum");
   ASSERT_EQ(target->case_names().size(), 1 + problem.variations.size());
   const auto parameters = target->parameters();
   ASSERT_EQ(parameters.size(), problem.parameters.size());
@@ -181,7 +181,7 @@ TEST(SeedTargets000, GenericCostEqualsTheSeed000TunersCost) {
 
 TEST(SeedTargets000, FreezeHoldsTheDesignLayersControllerAndCertificate) {
   const afc::tuning::TuningProblem problem = seed000_problem();
-  const auto target = make("seed000_pendulum");
+  const auto target = make_seed_target("seed000_pendulum");
   const std::vector<double> values = {2.0, 3.0, 30.0, 0.05, 100.0};
   const afc::tuning::Evaluation e = afc::tuning::evaluate(problem, values);
   ASSERT_TRUE(e.valid);
@@ -232,7 +232,7 @@ TEST(SeedTargets003, PaperValuesReproduceTheRho01WithFnRun) {
       steady = std::max(steady, std::abs(e));
   }
 
-  const auto target = make("seed003_gyroscope");
+  const auto target = make_seed_target("seed003_gyroscope");
   EXPECT_EQ(target->scheme(), "hinf_tracking");
   const afc::tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
   EXPECT_EQ(run.duration, 5.0);
@@ -250,7 +250,7 @@ TEST(SeedTargets003, PaperValuesReproduceTheRho01WithFnRun) {
 }
 
 TEST(SeedTargets003, PaperPolesGiveTheExamplesGainsAndBTransposeP) {
-  const auto target = make("seed003_gyroscope");
+  const auto target = make_seed_target("seed003_gyroscope");
   const afc::io::FrozenFile frozen = target->freeze(target->initial_values());
   const auto& p = afc::io::parameters<afc::runtime::HInfinityTrackingParams>(frozen);
   // (s + 5)^3 = s^3 + 15 s^2 + 75 s + 125 (eq. (54)); B^T P_c5 (specs 3.5).
@@ -282,7 +282,7 @@ TEST(SeedTargets004, PaperValuesReproduceTheBound150Run) {
       afc::examples::seed004_params(150.0));
   const afc::design::SimulationResult reference = afc::design::simulate(arm, controller, s);
 
-  const auto target = make("seed004_two_link_robot");
+  const auto target = make_seed_target("seed004_two_link_robot");
   EXPECT_EQ(target->scheme(), "mimo_regularised_fuzzy");
   const afc::tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
   EXPECT_EQ(run.duration, 10.0);

@@ -22,7 +22,7 @@ namespace {
 
 using afc::examples::find_tuning_example;
 
-std::unique_ptr<afc::tuning::TuningTarget> make(const std::string& name) {
+std::unique_ptr<afc::tuning::TuningTarget> make_named_target(const std::string& name) {
   return find_tuning_example(name).make_target();
 }
 
@@ -57,7 +57,7 @@ TEST(TuningTargets, Seed001PaperValuesReproduceTheExample2Run) {
   afc::runtime::ObserverIt2FnnController<double> controller(p);
   const afc::design::SimulationResult reference = afc::design::simulate(arm, controller, s);
 
-  const auto target = make("seed001_two_link_robot");
+  const auto target = make_named_target("seed001_two_link_robot");
   EXPECT_EQ(target->scheme(), "observer_it2_fnn");
   const afc::tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
   EXPECT_EQ(run.duration, s.duration);
@@ -88,7 +88,7 @@ TEST(TuningTargets, Seed002PaperValuesReproduceTheAlpha03Run) {
       afc::examples::seed002_case1_params(0.3));
   const afc::design::SimulationResult reference = afc::design::simulate(plant, controller, s);
 
-  const auto target = make("seed002_pendulum");
+  const auto target = make_named_target("seed002_pendulum");
   EXPECT_EQ(target->scheme(), "hybrid_petri_fnn");
   const afc::tuning::CaseRun run = target->run_case(target->initial_values(), 0, false);
   EXPECT_EQ(run.duration, s.duration);
