@@ -6,6 +6,8 @@ option(AFC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI sets this)"
 option(AFC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AFC_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/run-fuzz.sh)" OFF)
+option(AFC_UNITY_BUILD "Compile the test suites in batches of AFC_UNITY_BATCH_SIZE sources" OFF)
+set(AFC_UNITY_BATCH_SIZE 4 CACHE STRING "Sources per unity batch (AFC_UNITY_BUILD)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +19,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AfcWarnings)
+include(AfcUnityBuild)
 include(AfcDependencies)
 if(AFC_BUILD_FUZZERS)
   # Every library is built instrumented for coverage and with AddressSanitizer and

@@ -5,6 +5,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
+# Both cold builds (plain and sanitized) compile the test suites in unity batches: about 35 % less
+# compile time for them (docs/reliability.md, "Build time"). AFC_UNITY_BUILD=0 turns it off.
+export AFC_UNITY_BUILD=${AFC_UNITY_BUILD:-1}
 bash "$root/scripts/build.sh"
 export OPENBLAS_NUM_THREADS=1
 ctest --test-dir "${AFC_BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)" "$@"

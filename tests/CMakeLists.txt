@@ -1,10 +1,14 @@
 # GoogleTest suites, one executable per layer (keeps the number of Eigen-heavy links small).
+# With AFC_UNITY_BUILD (CI: scripts/run-tests.sh) each suite is compiled in batches of a few
+# files (cmake/AfcUnityBuild.cmake), so a helper in an anonymous namespace must have a name that no
+# other file of the same suite uses; `AFC_UNITY_BUILD=1 bash scripts/build.sh` checks it.
 function(afc_add_test_suite name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   afc_set_warnings(${name})
+  afc_set_unity_build(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
 endfunction()
