@@ -39,11 +39,8 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   if (!small) {
     if (n <= kSmallSchurMaxOrder)
       f.t = a;
-    // Below LAPACK's blocking crossovers (dgehrd blocks from n = 128, dhseqr switches from dlahqr
-    // at n = 75) 66 n doubles cover dgees' optimal workspace, and the size query costs as much as a
-    // small factorisation; above them the query decides.
-    int lwork = 66 * n + 64;
-    if (n > 64) {
+    int lwork = workspace_without_query(n);
+    if (n > kSkipWorkspaceQueryUpTo) {
       double query = 0.0, unused_wr = 0.0, unused_wi = 0.0;
       const int ask = -1;
       dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, &unused_wr, &unused_wi, f.u.data(), &n,
@@ -91,12 +88,12 @@ std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m) {
       return values;
     }
   }
-  // LAPACK dgeev without vectors; above order 64 its workspace query decides (as for dgees).
+  // LAPACK dgeev without vectors.
   Eigen::MatrixXd a = m;
   std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
   double query = 0.0, unused = 0.0;
-  int lwork = 66 * n + 64, info = 0;
-  if (n > 64) {
+  int lwork = workspace_without_query(n), info = 0;
+  if (n > kSkipWorkspaceQueryUpTo) {
     const int ask = -1;
     dgeev_("N", "N", &n, a.data(), &n, wr.data(), wi.data(), &unused, &one, &unused, &one, &query,
            &ask, &info, 1, 1);

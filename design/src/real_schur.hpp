@@ -9,6 +9,15 @@
 
 namespace afc::design::detail {
 
+/// LAPACK workspace without a size query. Up to order kSkipWorkspaceQueryUpTo the query (which
+/// costs about as much as a small factorisation) is skipped: LAPACK's blocking starts at larger
+/// orders (dgehrd blocks from 128, dhseqr leaves dlahqr at 75), and 66 m + 64 doubles exceed the
+/// workspaces dgees, dgges and dgeev want there. Above it the query decides.
+constexpr int kSkipWorkspaceQueryUpTo = 64;
+constexpr int workspace_without_query(int m) {
+  return 66 * m + 64;
+}
+
 struct DiagonalBlock {
   Eigen::Index start;
   Eigen::Index size;  ///< 1, or 2 for a complex-conjugate pair

@@ -39,14 +39,6 @@ void dgecon_(const char* norm, const int* n, const double* a, const int* lda, co
 namespace afc::design {
 namespace {
 
-// Up to this order the LAPACK workspace query (which costs about as much as a small
-// factorisation) is skipped: LAPACK's blocking starts at larger orders, and 66 m + 64 doubles
-// exceed the minimum workspaces of dgees (3 m), dgges (8 m) and dgeev without vectors (3 m).
-constexpr int kSkipQueryUpTo = 64;
-int small_workspace(int m) {
-  return 66 * m + 64;
-}
-
 int select_left_half_plane(const double* re, const double* /*im*/) {
   return *re < 0.0 ? 1 : 0;
 }
@@ -293,7 +285,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   const int n = static_cast<int>(a.rows()), m = 2 * n;
   // Every array of the Schur solve lives in one block of doubles and one of integers: at the
   // orders where a CARE takes microseconds, a dozen separate allocations are a visible part of it.
-  int sdim = 0, info = 0, lwork = small_workspace(m);
+  int sdim = 0, info = 0, lwork = detail::workspace_without_query(m);
   const std::size_t mm = static_cast<std::size_t>(m) * m, nn = static_cast<std::size_t>(n) * n;
   // Not value-initialised: every entry is written before it is read (zeroing them was 3 % of a
   // 2 x 2 CARE).
@@ -324,7 +316,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   if (!small && m <= detail::kSmallSchurMaxOrder)
     h << a, -alpha * g, -q / alpha, -a.transpose();
   std::vector<double> large_work;  // only where LAPACK's blocking wants more than `work`
-  if (!small && m > kSkipQueryUpTo) {
+  if (!small && m > detail::kSkipWorkspaceQueryUpTo) {
     double query = 0.0;
     int query_size = -1;
     dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, &query,
@@ -688,12 +680,12 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
   Eigen::MatrixXd vsl(m, m), vsr(m, m);
   std::vector<int> bwork(m);
   double query = 0.0;
-  if (m > kSkipQueryUpTo) {
+  if (m > detail::kSkipWorkspaceQueryUpTo) {
     dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
            ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, &query, &lwork,
            bwork.data(), &info, 1, 1, 1);
   }
-  lwork = std::max(small_workspace(m), static_cast<int>(query));
+  lwork = std::max(detail::workspace_without_query(m), static_cast<int>(query));
   std::vector<double> work(static_cast<std::size_t>(lwork));
   dgges_("N", "V", "S", select_inside_unit_circle, &m, l.data(), &m, mm.data(), &m, &sdim,
          ar.data(), ai.data(), beta.data(), vsl.data(), &m, vsr.data(), &m, work.data(), &lwork,
