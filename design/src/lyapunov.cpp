@@ -18,14 +18,6 @@ namespace {
 
 using detail::RealSchurForm;
 
-// Averages the two triangles of a square matrix (removes the rounding asymmetry of products
-// such as U Y U^T) in place.
-void symmetrise(Eigen::MatrixXd& m) {
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = j + 1; i < m.rows(); ++i)
-      m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
-}
-
 // C = alpha op(A) op(B) for a product known to be symmetric (such as U^T Q U): only the upper
 // triangle is computed, in block columns of width 32 (about half the flops), then mirrored.
 void symmetric_product(char transa, char transb, double alpha, const Eigen::MatrixXd& a,
@@ -152,27 +144,44 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     symmetric_product('N', 'T', 1.0, work, f.u, x);  // exactly symmetric
     return x;
   };
-  // The residual of a symmetric X: A^T X + X A = M + M^T with M = A^T X (continuous);
-  // A^T X A with M = X A (discrete). `r` receives its symmetric part.
+  // The residual of a symmetric X, its symmetric part into `r`: the upper triangle of
+  // A^T X + X A (continuous) by one rank-2k update onto Q, or of A^T X A with M = X A
+  // (discrete), then one pass that adds Q's asymmetric part back out, mirrors and sums squares.
   const double q_norm = q.norm();
+  const int order = static_cast<int>(a.rows());
   auto residual_of = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& r) {
-    double squared = 0.0;
-    r.resize(x.rows(), x.cols());
     if (kind == Kind::kContinuous) {
       detail::gemm('T', 'N', 1.0, a, x, 0.0, work);
-      for (Eigen::Index j = 0; j < x.cols(); ++j)
-        for (Eigen::Index i = 0; i < x.rows(); ++i) {
-          const double rij = work(i, j) + work(j, i) + q(i, j);
-          squared += rij * rij;
-          r(i, j) = rij;
+      r.resize(order, order);
+      double squared = 0.0;
+      for (int j = 0; j < order; ++j) {
+        for (int i = 0; i < j; ++i) {
+          const double rij = work(i, j) + work(j, i) + 0.5 * (q(i, j) + q(j, i));
+          r(i, j) = r(j, i) = rij;
+          squared += 2.0 * rij * rij;
         }
+        r(j, j) = 2.0 * work(j, j) + q(j, j);
+        squared += r(j, j) * r(j, j);
+      }
+      const double denominator = 2.0 * a_norm * x.norm() + q_norm;
+      return denominator > 0.0 ? std::sqrt(squared) / denominator : std::sqrt(squared);
     } else {
       detail::gemm('N', 'N', 1.0, x, a, 0.0, work);
       r = q - x;
       detail::gemm('T', 'N', 1.0, a, work, 1.0, r);
-      squared = r.squaredNorm();
     }
-    symmetrise(r);
+    double squared = 0.0;
+    for (int j = 0; j < order; ++j) {
+      for (int i = 0; i < j; ++i) {
+        // The upper entry holds Q(i, j) + S(i, j); the symmetric part wants the average of
+        // Q(i, j) and Q(j, i), and, discrete, of both triangles of A^T X A - X.
+        const double rij = kind == Kind::kContinuous ? r(i, j) + 0.5 * (q(j, i) - q(i, j))
+                                                     : 0.5 * (r(i, j) + r(j, i));
+        r(i, j) = r(j, i) = rij;
+        squared += 2.0 * rij * rij;
+      }
+      squared += r(j, j) * r(j, j);
+    }
     const double denominator = kind == Kind::kContinuous
                                    ? 2.0 * a_norm * x.norm() + q_norm
                                    : (a_norm * a_norm + 1.0) * x.norm() + q_norm;

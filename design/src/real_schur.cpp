@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "matrix_checks.hpp"
 #include "small_schur.hpp"
 
 // LAPACK's real Schur factorisation (blocked, several times faster than Eigen::RealSchur for
@@ -29,7 +31,7 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   f.u.resize(a.rows(), a.rows());
   int sdim = 0, info = 0;
   // Up to order 32 the small-matrix routines (see small_schur.hpp); LAPACK when they decline.
-  std::vector<double> buffer;
+  std::unique_ptr<double[]> buffer;  // not value-initialised: LAPACK writes before it reads
   double small_wr[kSmallSchurMaxOrder], small_wi[kSmallSchurMaxOrder];
   const bool small =
       n <= kSmallSchurMaxOrder &&
@@ -48,8 +50,8 @@ RealSchurForm real_schur(const Eigen::MatrixXd& a) {
       lwork = std::max(lwork, static_cast<int>(query));
     }
     // One allocation: real parts, imaginary parts, then the workspace.
-    buffer.resize(static_cast<std::size_t>(2 * n + lwork));
-    double* lapack_wr = buffer.data();
+    buffer.reset(new double[static_cast<std::size_t>(2 * n + lwork)]);
+    double* lapack_wr = buffer.get();
     double* lapack_wi = lapack_wr + n;
     dgees_("V", "N", nullptr, &n, f.t.data(), &n, &sdim, lapack_wr, lapack_wi, f.u.data(), &n,
            lapack_wi + n, &lwork, nullptr, &info, 1, 1);
@@ -121,14 +123,9 @@ std::string check_lyapunov_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixX
     return "Q must be " + std::to_string(n) + "x" + std::to_string(n) + " like A (got " +
            std::to_string(q.rows()) + "x" + std::to_string(q.cols()) + ")";
   }
-  if (!a.allFinite() || !q.allFinite())
+  if (!all_finite(a) || !all_finite(q))
     return "A and Q must be finite (found NaN or Inf)";
-  // ||Q - Q^T||_F from the strict upper triangle, without forming Q^T.
-  double asymmetry = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < j; ++i)
-      asymmetry += (q(i, j) - q(j, i)) * (q(i, j) - q(j, i));
-  if (std::sqrt(2.0 * asymmetry) > 1e-14 * std::max(1.0, q.norm()) * static_cast<double>(n))
+  if (asymmetry(q) > 1e-14 * std::max(1.0, q.norm()) * static_cast<double>(n))
     return "Q must be symmetric";
   return {};
 }

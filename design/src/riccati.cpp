@@ -12,6 +12,7 @@
 
 #include "blas.hpp"
 #include "dare_doubling.hpp"
+#include "matrix_checks.hpp"
 #include "quasi_triangular.hpp"
 #include "real_schur.hpp"
 #include "small_schur.hpp"
@@ -51,14 +52,13 @@ std::string check_square(const Eigen::MatrixXd& m, Eigen::Index n, const char* n
     return std::string(name) + " must be " + std::to_string(n) + "x" + std::to_string(n) +
            " (got " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + ")";
   }
-  if (!m.allFinite())
+  if (!detail::all_finite(m))
     return std::string(name) + " must be finite (found NaN or Inf)";
   return {};
 }
 
 bool symmetric(const Eigen::MatrixXd& m) {
-  return (m - m.transpose()).norm() <=
-         1e-13 * std::max(1.0, m.norm()) * static_cast<double>(m.rows());
+  return detail::asymmetry(m) <= 1e-13 * std::max(1.0, m.norm()) * static_cast<double>(m.rows());
 }
 
 // Validates A, Q (and B, R, whose Cholesky factor is left in `r_factor`). Empty string when valid.
@@ -68,7 +68,7 @@ std::string check_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd* b,
   const Eigen::Index n = a.rows();
   if (n == 0 || a.cols() != n)
     return "A must be square and non-empty";
-  if (!a.allFinite())
+  if (!detail::all_finite(a))
     return "A must be finite (found NaN or Inf)";
   std::string why = check_square(q, n, "Q");
   if (!why.empty())
@@ -78,7 +78,7 @@ std::string check_inputs(const Eigen::MatrixXd& a, const Eigen::MatrixXd* b,
   if (b != nullptr) {
     if (b->rows() != n || b->cols() == 0)
       return "B must have " + std::to_string(n) + " rows and at least one column";
-    if (!b->allFinite())
+    if (!detail::all_finite(*b))
       return "B must be finite (found NaN or Inf)";
     why = check_square(*r, b->cols(), "R");
     if (!why.empty())
