@@ -14,6 +14,7 @@ add_library(afc_design STATIC
   src/plant.cpp
   src/quasi_triangular.cpp
   src/real_schur.cpp
+  src/schur_reorder.cpp
   src/small_schur.cpp
   src/robots.cpp
   src/riccati.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "matrix_checks.hpp"
 #include "quasi_triangular.hpp"
 #include "real_schur.hpp"
+#include "schur_reorder.hpp"
 #include "small_schur.hpp"
 
 // LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
@@ -279,6 +281,24 @@ double exact_line_search(double rr, double rv, double vv) {
   return f(t) < best_f ? t : best_t;
 }
 
+// The eigenvalues of a standardised real Schur form T (m x m) in diagonal order, as dgees
+// returns them: a 2 x 2 block [a b; c a] holds a +- i sqrt(|b|) sqrt(|c|).
+void standardised_eigenvalues(int m, const double* t, double* wr, double* wi) {
+  auto at = [&](int i, int j) { return t[i + static_cast<std::ptrdiff_t>(j) * m]; };
+  for (int i = 0; i < m;) {
+    if (i + 1 < m && at(i + 1, i) != 0.0) {
+      wr[i] = wr[i + 1] = at(i, i);
+      wi[i] = std::sqrt(std::abs(at(i, i + 1))) * std::sqrt(std::abs(at(i + 1, i)));
+      wi[i + 1] = -wi[i];
+      i += 2;
+    } else {
+      wr[i] = at(i, i);
+      wi[i] = 0.0;
+      ++i;
+    }
+  }
+}
+
 RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                         const Eigen::MatrixXd& q, const RiccatiOptions& options) {
   RiccatiResult result;
@@ -327,9 +347,18 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
       work = large_work.data();
     }
   }
+  // Above that order: dgees unordered, then the windowed reordering (schur_reorder.hpp), which
+  // costs less than dgees' own (dtrsen); dgees with its ordering when a swap fails.
   if (!small) {
-    dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
+    dgees_("V", "N", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
            bwork, &info, 1, 1);
+    if (info == 0 && detail::reorder_stable_first(m, h_data, vs, &sdim)) {
+      standardised_eigenvalues(m, h_data, wr, wi);
+    } else if (info == 0) {
+      h << a, -alpha * g, -q / alpha, -a.transpose();
+      dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
+             bwork, &info, 1, 1);
+    }
   }
   if (info != 0 && info != m + 2) {
     return no_stabilising_solution("LAPACK dgees failed (info " + std::to_string(info) + ")");

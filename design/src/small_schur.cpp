@@ -16,11 +16,13 @@ constexpr double kLargestEntry = 1e150, kSmallestNonzeroEntry = 1e-150;
 // dlahqr's exceptional shifts: every 10th iteration without deflation.
 constexpr int kExceptionalShiftEvery = 10;
 
-// Column-major m x m array.
+// Column-major m x m array with leading dimension ld (>= m): a whole matrix, or a diagonal
+// window of a larger one.
 struct Square {
   double* data;
   int m;
-  double& operator()(int i, int j) const { return data[i + j * m]; }
+  int ld;
+  double& operator()(int i, int j) const { return data[i + static_cast<long>(j) * ld]; }
 };
 
 double sign_of(double x) {
@@ -178,7 +180,7 @@ bool standardise_block(Square t, double* u, int k, int r0, int c1) {
   if (r0 <= k - 1)
     rotate_columns(t, k, r.cs, r.sn, r0, k - 1);
   if (u != nullptr)
-    rotate_columns(Square{u, t.m}, k, r.cs, r.sn, 0, t.m - 1);
+    rotate_columns(Square{u, t.m, t.m}, k, r.cs, r.sn, 0, t.m - 1);
   return c != 0.0;
 }
 
@@ -201,7 +203,7 @@ void reduce_to_hessenberg(Square t, double* u) {
     reflect_rows(t, k + 1, length, v, tau, k + 1, m - 1);
     reflect_columns(t, k + 1, length, v, tau, 0, m - 1);
     if (u != nullptr)
-      reflect_columns(Square{u, m}, k + 1, length, v, tau, 0, m - 1);
+      reflect_columns(Square{u, m, m}, k + 1, length, v, tau, 0, m - 1);
   }
 }
 
@@ -290,7 +292,7 @@ void francis_sweep(Square t, double* u, int lo, int hi, int r0, int c1, double h
     reflect_rows(t, k, n, w, tau, k, c1);
     reflect_columns(t, k, n, w, tau, r0, std::min(k + 3, hi));
     if (u != nullptr)
-      reflect_columns(Square{u, t.m}, k, n, w, tau, 0, t.m - 1);
+      reflect_columns(Square{u, t.m, t.m}, k, n, w, tau, 0, t.m - 1);
   }
 }
 
@@ -314,7 +316,7 @@ bool swap_blocks(Square t, double* u, int j, int n1, int n2) {
     rotate_columns(t, j, cs, sn, 0, j - 1);
     t(j, j) = t22;
     t(j + 1, j + 1) = t11;
-    rotate_columns(Square{u, m}, j, cs, sn, 0, m - 1);
+    rotate_columns(Square{u, m, m}, j, cs, sn, 0, m - 1);
     return true;
   }
   double norm = 0.0;
@@ -408,7 +410,7 @@ bool swap_blocks(Square t, double* u, int j, int n1, int n2) {
       continue;
     reflect_rows(t, j + c, nd - c, v[c], tau[c], j, m - 1);
     reflect_columns(t, j + c, nd - c, v[c], tau[c], 0, j + nd - 1);
-    reflect_columns(Square{u, m}, j + c, nd - c, v[c], tau[c], 0, m - 1);
+    reflect_columns(Square{u, m, m}, j + c, nd - c, v[c], tau[c], 0, m - 1);
   }
   for (int c = j; c < j + n2; ++c)
     for (int r = j + n2; r < j + nd; ++r) {
@@ -428,10 +430,11 @@ bool is_pair_start(Square t, int i) {
   return i + 1 < t.m && t(i + 1, i) != 0.0;
 }
 
-// Moves the blocks with negative real part to the top, keeping the order within each group.
-bool order_stable_first(Square t, double* u, int* stable_count) {
-  int placed = 0;
-  for (int i = 0; i < t.m;) {
+// Moves the blocks with negative real part in rows first..last-1 to the top of that range,
+// keeping the order within each group; `stable_rows` (may be null) receives their rows.
+bool stable_blocks_first(Square t, double* u, int first, int last, int* stable_rows) {
+  int placed = first;
+  for (int i = first; i < last;) {
     const int size = is_pair_start(t, i) ? 2 : 1;
     if (t(i, i) < 0.0) {
       for (int at = i; at > placed;) {
@@ -444,12 +447,17 @@ bool order_stable_first(Square t, double* u, int* stable_count) {
     }
     i += size;
   }
-  if (stable_count != nullptr)
-    *stable_count = placed;
+  if (stable_rows != nullptr)
+    *stable_rows = placed - first;
   return true;
 }
 
 }  // namespace
+
+bool order_stable_first(int m, double* t, int ldt, double* u, int first, int last,
+                        int* stable_rows) {
+  return stable_blocks_first(Square{t, m, ldt}, u, first, last, stable_rows);
+}
 
 bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bool stable_first,
                       int* stable_count) {
@@ -466,7 +474,7 @@ bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bo
   }
   if (largest > 0.0 && smallest < kSmallestNonzeroEntry)
     return false;
-  const Square t{data, m};
+  const Square t{data, m, m};
   if (u != nullptr) {
     std::fill(u, u + m * m, 0.0);
     for (int i = 0; i < m; ++i)
@@ -513,7 +521,7 @@ bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bo
     since_deflation = 0;
     hi = lo - 1;
   }
-  if (stable_first && !order_stable_first(t, u, stable_count))
+  if (stable_first && !stable_blocks_first(t, u, 0, m, stable_count))
     return false;
   for (int i = 0; i < m;) {
     if (is_pair_start(t, i)) {
