@@ -422,13 +422,19 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
           break;
         dn = std::move(l.x);
       }
-      detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
-      detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
-      const double best_t =
-          exact_line_search(rx.squaredNorm(), (rx.array() * v.array()).sum(), v.squaredNorm());
-      const double step_norm = best_t * dn.norm();
       // The Schur-form correction is exact only at the Schur solution; a large one (an
-      // ill-conditioned problem) is not trusted and the exact step is tried instead.
+      // ill-conditioned problem) is not trusted and the exact step is tried instead. Near the
+      // solution the full step is what the line search would choose (to O(||N||^2)), so the
+      // correction is taken whole, without the two products of the search; the exact step
+      // keeps the search (Newton-Kleinman far from the solution needs it).
+      double best_t = 1.0;
+      if (!from_schur) {
+        detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
+        detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
+        best_t =
+            exact_line_search(rx.squaredNorm(), (rx.array() * v.array()).sum(), v.squaredNorm());
+      }
+      const double step_norm = best_t * dn.norm();
       if (from_schur && step_norm > kTrustedSchurCorrection * x.norm())
         continue;
       candidate = x + best_t * dn;
