@@ -91,6 +91,31 @@ TEST(Care, NearAxisSpectraAreSolvedAndFlagged) {
   EXPECT_NEAR(r.closed_loop_abscissa, -std::sqrt(0.5e-22), 0.01 * std::sqrt(0.5e-22));
 }
 
+TEST(Care, CloseMirroredPairsAboveTheSmallMatrixOrder) {
+  // A lightly damped oscillator inside a 20-state plant: the Hamiltonian (order 40) goes to
+  // LAPACK's Schur form and the windowed reordering, which must swap the stable pair about
+  // -2e-8 +- i past its mirror image 4e-8 away (an ill-conditioned block swap). With a weight
+  // much smaller than this one the pair is closer to the axis than the Schur form resolves
+  // (about 1e-16 ||H||), and whether the split succeeds is a matter of rounding in any method.
+  std::mt19937 rng(31);
+  const int n = 20;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  a.topLeftCorner(2, 2) << 0, 1, -1, 0;
+  a.bottomRightCorner(n - 2, n - 2) = afc::test::random_hurwitz(n - 2, rng, 0.5, 0.3);
+  Eigen::MatrixXd b = afc::test::random_matrix(n, 2, rng);
+  b.topRows(2) << 0, 0, 1, 0;
+  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
+  q.topLeftCorner(2, 2) *= 1e-14;
+  const RiccatiResult r = solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const Eigen::MatrixXd g = b * b.transpose();
+  EXPECT_LT(care_residual(a, g, q, r.x), 1e-12);
+  const double abscissa =
+      Eigen::EigenSolver<Eigen::MatrixXd>(a - g * r.x).eigenvalues().real().maxCoeff();
+  EXPECT_LT(abscissa, 0.0);
+  EXPECT_GT(abscissa, -1e-6);  // the oscillator's pair stays close to the axis
+}
+
 TEST(Care, ReportsMissingSolutionsAndBadInput) {
   // An undamped oscillator that nothing can reach, with Q = 0: eigenvalues +-i stay on the axis.
   const Eigen::Matrix2d osc = (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
