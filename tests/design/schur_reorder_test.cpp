@@ -206,4 +206,38 @@ TEST(SchurReorder, NearlyOrderedFormsAndTrivialOnes) {
   }
 }
 
+TEST(SchurReorder, IllConditionedSwapsAreRefusedOrStillASchurForm) {
+  // A stable pair -d +- i below an unstable pair +d +- i, d from 1e-4 down to 1e-15, coupled
+  // by O(1) entries: the swap's Sylvester equation has separation about 2 d. The reordering may
+  // refuse (false) but a form it returns must still be a Schur form of A with orthogonal Z.
+  std::mt19937 rng(25);
+  const double eps = std::numeric_limits<double>::epsilon();
+  int refused = 0, trials = 0;
+  for (double d : {1e-4, 1e-8, 1e-12, 1e-15}) {
+    for (int trial = 0; trial < 5; ++trial, ++trials) {
+      const int m = 40;
+      std::vector<double> diagonal(m);
+      std::vector<bool> pairs(m, false);
+      for (int i = 0; i < m; ++i)
+        diagonal[i] = i < m - 4 ? -1.0 - 0.01 * i : (i < m - 2 ? d : -d);
+      pairs[m - 4] = pairs[m - 2] = true;
+      Form f = triangular_form(diagonal, pairs, rng);
+      f.t(m - 4, m - 3) = 1.0 + trial;  // the pairs differ in shape, not only in position
+      f.t(m - 3, m - 4) = -1.0 / (1.0 + trial);
+      const MatrixXd a = f.t;
+      int stable_rows = -1;
+      if (!reorder_stable_first(m, f.t.data(), f.z.data(), &stable_rows)) {
+        ++refused;
+        continue;
+      }
+      SCOPED_TRACE("d " + std::to_string(d) + " trial " + std::to_string(trial));
+      EXPECT_LE((f.z * f.t * f.z.transpose() - a).norm(), 50.0 * m * eps * a.norm());
+      EXPECT_LE((f.z.transpose() * f.z - MatrixXd::Identity(m, m)).norm(), 50.0 * m * eps);
+      expect_standard_form(f.t);
+    }
+  }
+  // The well-separated cases at least must be ordered, not refused.
+  EXPECT_LT(refused, trials);
+}
+
 }  // namespace
