@@ -6,7 +6,9 @@
 // CARE Hamiltonians it was 10 % of dgees' time at order 100 and 12-16 % at order 200 (measured
 // with dgees' sort on and off). Here the swaps act on a diagonal window of T that stays in cache,
 // their product is accumulated in a small orthogonal matrix, and the rest of T and Z is updated
-// by three matrix products per window.
+// by three matrix products per window. Where a window needs few exchanges, or only exchanges of
+// 1 x 1 blocks (single plane rotations), LAPACK's dtrexc moves the blocks instead, as dtrsen
+// would: the products would cost more than the rotations there.
 #pragma once
 
 namespace afc::design::detail {

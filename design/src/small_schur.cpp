@@ -430,11 +430,10 @@ bool is_pair_start(Square t, int i) {
   return i + 1 < t.m && t(i + 1, i) != 0.0;
 }
 
-// Moves the blocks with negative real part in rows first..last-1 to the top of that range,
-// keeping the order within each group; `stable_rows` (may be null) receives their rows.
-bool stable_blocks_first(Square t, double* u, int first, int last, int* stable_rows) {
-  int placed = first;
-  for (int i = first; i < last;) {
+// Moves the blocks with negative real part to the top, keeping the order within each group.
+bool stable_blocks_first(Square t, double* u, int* stable_count) {
+  int placed = 0;
+  for (int i = 0; i < t.m;) {
     const int size = is_pair_start(t, i) ? 2 : 1;
     if (t(i, i) < 0.0) {
       for (int at = i; at > placed;) {
@@ -447,16 +446,15 @@ bool stable_blocks_first(Square t, double* u, int first, int last, int* stable_r
     }
     i += size;
   }
-  if (stable_rows != nullptr)
-    *stable_rows = placed - first;
+  if (stable_count != nullptr)
+    *stable_count = placed;
   return true;
 }
 
 }  // namespace
 
-bool order_stable_first(int m, double* t, int ldt, double* u, int first, int last,
-                        int* stable_rows) {
-  return stable_blocks_first(Square{t, m, ldt}, u, first, last, stable_rows);
+bool order_stable_first(int m, double* t, int ldt, double* u, int* stable_count) {
+  return stable_blocks_first(Square{t, m, ldt}, u, stable_count);
 }
 
 bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bool stable_first,
@@ -521,7 +519,7 @@ bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bo
     since_deflation = 0;
     hi = lo - 1;
   }
-  if (stable_first && !stable_blocks_first(t, u, 0, m, stable_count))
+  if (stable_first && !stable_blocks_first(t, u, stable_count))
     return false;
   for (int i = 0; i < m;) {
     if (is_pair_start(t, i)) {

@@ -37,15 +37,12 @@ constexpr int kSmallSchurMaxOrder = 32;
 bool small_real_schur(int m, double* t, double* u, double* wr, double* wi, bool stable_first,
                       int* stable_count);
 
-/// Moves the diagonal blocks with negative real part in rows first..last-1 of a standardised
-/// real Schur form T to the top of that range, keeping the order within each group, by swaps of
-/// adjacent blocks (dlaexc's method); each swap is applied to the whole of T's rows and columns
-/// and its orthogonal factors to the columns of U. T is m x m with leading dimension ldt (a
-/// diagonal window of a larger form may be passed: then only the window is updated), U is m x m
-/// with leading dimension m; `first` and `last` must be block boundaries. `stable_rows` (may be
-/// null) receives the number of rows of the stable blocks moved. False when a swap fails its
-/// accuracy test; T and U are then unspecified.
-bool order_stable_first(int m, double* t, int ldt, double* u, int first, int last,
-                        int* stable_rows);
+/// Moves the diagonal blocks with negative real part of a standardised real Schur form T to the
+/// top, keeping the order within each group, by swaps of adjacent blocks (dlaexc's method); each
+/// swap's orthogonal factors are applied to the columns of U. T is m x m with leading dimension
+/// ldt (a diagonal window of a larger form may be passed: only the window is updated), U is
+/// m x m with leading dimension m. `stable_count` (may be null) receives the number of rows of
+/// the stable blocks. False when a swap fails its accuracy test; T and U are then unspecified.
+bool order_stable_first(int m, double* t, int ldt, double* u, int* stable_count);
 
 }  // namespace afc::design::detail
