@@ -246,13 +246,19 @@ constexpr double kTrustedSchurCorrection = 1e-6;
 void care_residual_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& x, Eigen::MatrixXd& r,
                           Eigen::MatrixXd& gx) {
-  // A^T X + X A = M^T + M with M = X A for the symmetric X: three products instead of four.
-  detail::gemm('N', 'N', 1.0, x, a, 0.0, gx);
-  r.resize(x.rows(), x.cols());
-  r.noalias() = q + gx + gx.transpose();
+  // For the symmetric X, A^T X + X A - X G X = N + N^T with N = X (A - G X / 2): two products
+  // instead of three (the residual was about 2 % of a CARE at n = 20-64, where the Schur form
+  // is LAPACK's).
+  const Eigen::Index n = x.rows();
   detail::gemm('N', 'N', 1.0, g, x, 0.0, gx);
-  detail::gemm('N', 'N', -1.0, x, gx, 1.0, r);
-  symmetrise(r);
+  gx = a - 0.5 * gx;
+  detail::gemm('N', 'N', 1.0, x, gx, 0.0, r);
+  // The symmetric part of Q + N + N^T in one pass over the upper triangle, mirrored.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < j; ++i)
+      r(i, j) = r(j, i) = r(i, j) + r(j, i) + 0.5 * (q(i, j) + q(j, i));
+    r(j, j) = 2.0 * r(j, j) + q(j, j);
+  }
 }
 
 // The step length t in [0, 2] that minimises f(t) = ||(1 - t) R - t^2 V||_F^2 (Benner & Byers'
