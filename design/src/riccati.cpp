@@ -287,24 +287,6 @@ double exact_line_search(double rr, double rv, double vv) {
   return f(t) < best_f ? t : best_t;
 }
 
-// The eigenvalues of a standardised real Schur form T (m x m) in diagonal order, as dgees
-// returns them: a 2 x 2 block [a b; c a] holds a +- i sqrt(|b|) sqrt(|c|).
-void standardised_eigenvalues(int m, const double* t, double* wr, double* wi) {
-  auto at = [&](int i, int j) { return t[i + static_cast<std::ptrdiff_t>(j) * m]; };
-  for (int i = 0; i < m;) {
-    if (i + 1 < m && at(i + 1, i) != 0.0) {
-      wr[i] = wr[i + 1] = at(i, i);
-      wi[i] = std::sqrt(std::abs(at(i, i + 1))) * std::sqrt(std::abs(at(i + 1, i)));
-      wi[i + 1] = -wi[i];
-      i += 2;
-    } else {
-      wr[i] = at(i, i);
-      wi[i] = 0.0;
-      ++i;
-    }
-  }
-}
-
 RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                         const Eigen::MatrixXd& q, const RiccatiOptions& options) {
   RiccatiResult result;
@@ -359,7 +341,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
     dgees_("V", "N", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,
            bwork, &info, 1, 1);
     if (info == 0 && detail::reorder_stable_first(m, h_data, vs, &sdim)) {
-      standardised_eigenvalues(m, h_data, wr, wi);
+      detail::standardised_eigenvalues(m, h_data, m, wr, wi);
     } else if (info == 0) {
       h << a, -alpha * g, -q / alpha, -a.transpose();
       dgees_("V", "S", select_left_half_plane, &m, h_data, &m, &sdim, wr, wi, vs, &m, work, &lwork,

@@ -453,6 +453,22 @@ bool stable_blocks_first(Square t, double* u, int* stable_count) {
 
 }  // namespace
 
+void standardised_eigenvalues(int m, const double* t, int ldt, double* wr, double* wi) {
+  auto at = [&](int i, int j) { return t[i + static_cast<long>(j) * ldt]; };
+  for (int i = 0; i < m;) {
+    if (i + 1 < m && at(i + 1, i) != 0.0) {
+      wr[i] = wr[i + 1] = at(i, i);
+      wi[i] = std::sqrt(std::abs(at(i, i + 1))) * std::sqrt(std::abs(at(i + 1, i)));
+      wi[i + 1] = -wi[i];
+      i += 2;
+    } else {
+      wr[i] = at(i, i);
+      wi[i] = 0.0;
+      ++i;
+    }
+  }
+}
+
 bool order_stable_first(int m, double* t, int ldt, double* u, int* stable_count) {
   return stable_blocks_first(Square{t, m, ldt}, u, stable_count);
 }
@@ -521,18 +537,7 @@ bool small_real_schur(int m, double* data, double* u, double* wr, double* wi, bo
   }
   if (stable_first && !stable_blocks_first(t, u, stable_count))
     return false;
-  for (int i = 0; i < m;) {
-    if (is_pair_start(t, i)) {
-      wr[i] = wr[i + 1] = t(i, i);
-      wi[i] = std::sqrt(std::abs(t(i, i + 1))) * std::sqrt(std::abs(t(i + 1, i)));
-      wi[i + 1] = -wi[i];
-      i += 2;
-    } else {
-      wr[i] = t(i, i);
-      wi[i] = 0.0;
-      ++i;
-    }
-  }
+  standardised_eigenvalues(m, data, m, wr, wi);
   return true;
 }
 

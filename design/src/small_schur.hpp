@@ -37,6 +37,10 @@ constexpr int kSmallSchurMaxOrder = 32;
 bool small_real_schur(int m, double* t, double* u, double* wr, double* wi, bool stable_first,
                       int* stable_count);
 
+/// The eigenvalues of a standardised real Schur form T (m x m, leading dimension ldt) in
+/// diagonal order, as dgees returns them: a 2 x 2 block [a b; c a] holds a +- i sqrt(|b| |c|).
+void standardised_eigenvalues(int m, const double* t, int ldt, double* wr, double* wi);
+
 /// Moves the diagonal blocks with negative real part of a standardised real Schur form T to the
 /// top, keeping the order within each group, by swaps of adjacent blocks (dlaexc's method); each
 /// swap's orthogonal factors are applied to the columns of U. T is m x m with leading dimension
