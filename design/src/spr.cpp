@@ -1,8 +1,12 @@
 #include "afc/design/spr.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <vector>
+
+#include "real_schur.hpp"
 
 namespace afc::design {
 namespace {
@@ -15,15 +19,16 @@ Eigen::VectorXd trimmed(const Eigen::VectorXd& p) {
   return p.head(n);
 }
 
-// Roots of sum_k p_k x^k (p non-constant, leading coefficient non-zero) via the companion matrix.
-Eigen::VectorXcd roots(const Eigen::VectorXd& p) {
+// Roots of sum_k p_k x^k (p non-constant, leading coefficient non-zero) via the companion
+// matrix: its eigenvalues from the solvers' shared routine, all NaN if the iteration fails.
+std::vector<std::complex<double>> roots(const Eigen::VectorXd& p) {
   const Eigen::Index degree = p.size() - 1;
   Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
   for (Eigen::Index i = 1; i < degree; ++i)
     companion(i, i - 1) = 1.0;
   for (Eigen::Index i = 0; i < degree; ++i)
     companion(i, degree - 1) = -p[i] / p[degree];
-  return Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
+  return detail::eigenvalues(companion);
 }
 
 std::complex<double> evaluate(const Eigen::VectorXd& p, std::complex<double> s) {
@@ -57,7 +62,13 @@ SprResult check_strictly_positive_real(const Eigen::VectorXd& numerator,
     out.reason = "relative degree " + std::to_string(relative_degree) + " (SPR needs 0 or 1)";
     return out;
   }
-  if (d.size() > 1 && roots(d).real().maxCoeff() >= 0.0) {
+  double abscissa = -std::numeric_limits<double>::infinity();
+  if (d.size() > 1) {
+    for (const auto& root : roots(d))
+      abscissa = std::max(abscissa, root.real());
+  }
+  // Written so that a NaN (a failed root computation) counts as not Hurwitz.
+  if (d.size() > 1 && !(abscissa < 0.0)) {
     out.reason = "the denominator is not Hurwitz";
     return out;
   }
@@ -85,10 +96,13 @@ SprResult check_strictly_positive_real(const Eigen::VectorXd& numerator,
     return out;
   }
   if (q.size() > 1) {
-    const Eigen::VectorXcd r = roots(q);
-    for (Eigen::Index i = 0; i < r.size(); ++i) {
-      if (std::abs(r[i].imag()) <= 1e-9 * std::max(1.0, std::abs(r[i])) && r[i].real() >= 0.0) {
-        out.reason = "Re H(jw) vanishes at w = " + std::to_string(std::sqrt(r[i].real()));
+    for (const auto& root : roots(q)) {
+      if (std::isnan(root.real())) {
+        out.reason = "the roots of Re H(jw) could not be computed";
+        return out;
+      }
+      if (std::abs(root.imag()) <= 1e-9 * std::max(1.0, std::abs(root)) && root.real() >= 0.0) {
+        out.reason = "Re H(jw) vanishes at w = " + std::to_string(std::sqrt(root.real()));
         return out;
       }
     }
