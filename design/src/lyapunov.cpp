@@ -144,27 +144,16 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     symmetric_product('N', 'T', 1.0, work, f.u, x);  // exactly symmetric
     return x;
   };
-  // The residual of a symmetric X, its symmetric part into `r`: the upper triangle of
-  // A^T X + X A (continuous) by one rank-2k update onto Q, or of A^T X A with M = X A
-  // (discrete), then one pass that adds Q's asymmetric part back out, mirrors and sums squares.
+  // The residual of a symmetric X, its symmetric part into `r`: continuous Q + M + M^T with
+  // M = A^T X (one product), discrete Q - X + A^T X A with X A formed first; then one pass over
+  // the upper triangle forms the symmetric part, mirrors it and sums the squares.
   const double q_norm = q.norm();
   const int order = static_cast<int>(a.rows());
   auto residual_of = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& r) {
-    if (kind == Kind::kContinuous) {
+    const bool continuous = kind == Kind::kContinuous;
+    if (continuous) {
       detail::gemm('T', 'N', 1.0, a, x, 0.0, work);
       r.resize(order, order);
-      double squared = 0.0;
-      for (int j = 0; j < order; ++j) {
-        for (int i = 0; i < j; ++i) {
-          const double rij = work(i, j) + work(j, i) + 0.5 * (q(i, j) + q(j, i));
-          r(i, j) = r(j, i) = rij;
-          squared += 2.0 * rij * rij;
-        }
-        r(j, j) = 2.0 * work(j, j) + q(j, j);
-        squared += r(j, j) * r(j, j);
-      }
-      const double denominator = 2.0 * a_norm * x.norm() + q_norm;
-      return denominator > 0.0 ? std::sqrt(squared) / denominator : std::sqrt(squared);
     } else {
       detail::gemm('N', 'N', 1.0, x, a, 0.0, work);
       r = q - x;
@@ -173,13 +162,13 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     double squared = 0.0;
     for (int j = 0; j < order; ++j) {
       for (int i = 0; i < j; ++i) {
-        // The upper entry holds Q(i, j) + S(i, j); the symmetric part wants the average of
-        // Q(i, j) and Q(j, i), and, discrete, of both triangles of A^T X A - X.
-        const double rij = kind == Kind::kContinuous ? r(i, j) + 0.5 * (q(j, i) - q(i, j))
-                                                     : 0.5 * (r(i, j) + r(j, i));
+        const double rij = continuous ? work(i, j) + work(j, i) + 0.5 * (q(i, j) + q(j, i))
+                                      : 0.5 * (r(i, j) + r(j, i));
         r(i, j) = r(j, i) = rij;
         squared += 2.0 * rij * rij;
       }
+      if (continuous)
+        r(j, j) = 2.0 * work(j, j) + q(j, j);
       squared += r(j, j) * r(j, j);
     }
     const double denominator = kind == Kind::kContinuous
