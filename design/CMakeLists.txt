@@ -1,5 +1,6 @@
 # afc::design — offline engineering: matrix-equation solvers, plants, simulator, metrics.
 add_library(afc_design STATIC
+  src/care_sign.cpp
   src/coupled_pendulums.cpp
   src/dare_doubling.cpp
   src/equation_plant.cpp

@@ -25,7 +25,7 @@ nlohmann::json lyapunov_json(const design::LyapunovResult& r, const char* equati
           {"refinement_steps", r.refinement_steps}};
 }
 
-// "schur", "doubling" or "qz", with "+newton" when refinement steps were kept.
+// "schur", "sign", "doubling" or "qz", with "+newton" when refinement steps were kept.
 std::string riccati_method(const design::RiccatiResult& r) {
   std::string name;
   switch (r.method) {
@@ -37,6 +37,9 @@ std::string riccati_method(const design::RiccatiResult& r) {
       break;
     case design::RiccatiMethod::kGeneralisedSchur:
       name = "qz";
+      break;
+    case design::RiccatiMethod::kSignFunction:
+      name = "sign";
       break;
   }
   return r.newton_steps > 0 ? name + "+newton" : name;
@@ -54,6 +57,8 @@ nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation
       {"newton_steps", r.newton_steps}};
   if (discrete)
     j["doubling_steps"] = r.doubling_steps;
+  else if (r.sign_iterations > 0)
+    j["sign_iterations"] = r.sign_iterations;
   if (!r.reason.empty())  // a solved problem's reason is a warning (CARE: near-axis spectrum)
     j["warning"] = r.reason;
   return j;

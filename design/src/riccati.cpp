@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "blas.hpp"
+#include "care_sign.hpp"
 #include "dare_doubling.hpp"
 #include "matrix_checks.hpp"
 #include "quasi_triangular.hpp"
@@ -112,8 +113,7 @@ Eigen::MatrixXd control_weight(const Eigen::MatrixXd& b, const Eigen::LLT<Eigen:
   return g;
 }
 
-RiccatiResult no_stabilising_solution(std::string reason) {
-  RiccatiResult r;
+RiccatiResult no_stabilising_solution(std::string reason, RiccatiResult r = {}) {
   r.status = RiccatiStatus::kNoStabilisingSolution;
   r.reason = std::move(reason);
   return r;
@@ -287,8 +287,203 @@ double exact_line_search(double rr, double rv, double vv) {
   return f(t) < best_f ? t : best_t;
 }
 
-RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
-                        const Eigen::MatrixXd& q, const RiccatiOptions& options) {
+// The norms the CARE's relative residual is scaled by.
+struct CareScale {
+  double q_norm, a_norm, g_norm;
+  double relative(const Eigen::MatrixXd& x, const Eigen::MatrixXd& residual_matrix) const {
+    const double squared = x.squaredNorm();
+    const double scale = q_norm + 2.0 * a_norm * std::sqrt(squared) + squared * g_norm;
+    return scale > 0.0 ? residual_matrix.norm() / scale : residual_matrix.norm();
+  }
+};
+
+// What the Schur method hands to the Newton steps: the ordered Schur form of the (scaled)
+// Hamiltonian, whose leading block and vectors give the correction without a new Schur form.
+struct SchurCorrectionSource {
+  const double* t;  ///< the 2n x 2n quasi-triangular T (leading dimension 2n)
+  const double* u;  ///< the Schur vectors (leading dimension 2n)
+  const BasisFactor* factor;
+};
+
+struct NewtonOutcome {
+  int steps = 0;
+  int exact_steps = 0;  ///< steps that solved a Lyapunov equation of their own
+  double moved = 0.0;   ///< sum of the accepted corrections' norms (a bound on the move)
+  /// max Re lambda(A - G X) at the X the first exact step started from (its Lyapunov solve's
+  /// spectral abscissa); NaN when no exact step ran.
+  double first_exact_abscissa = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
+// (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N. With a Schur
+// form (`schur` not null) each step first tries the correction from it (no new Schur form); only
+// if that does not lower the residual, the exact step with a Lyapunov solve of its own. `x`, its
+// residual matrix `rx` and relative residual `residual` are updated in place; steps run while the
+// residual is above the threshold and a step lowers it.
+NewtonOutcome refine_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                          const Eigen::MatrixXd& q, const CareScale& scale,
+                          const RiccatiOptions& options, const SchurCorrectionSource* schur,
+                          Eigen::MatrixXd& x, Eigen::MatrixXd& rx, double& residual) {
+  NewtonOutcome out;
+  const Eigen::Index n = a.rows();
+  Eigen::MatrixXd candidate_rx, gx, closed_loop, gn, v, dn, candidate, t11, scratch;
+  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
+       ++step) {
+    if (step == 0 && schur != nullptr)
+      t11 = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(schur->t, n, n,
+                                                                       Eigen::OuterStride<>(2 * n));
+    bool improved = false;
+    for (const bool from_schur : {true, false}) {
+      if (from_schur) {
+        if (schur == nullptr ||
+            !care_correction_from_schur(t11, schur->u, *schur->factor, rx, scratch, dn))
+          continue;
+      } else {
+        closed_loop = a;
+        detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
+        LyapunovResult l = solve_continuous_lyapunov(closed_loop, rx);
+        if (!l.ok())
+          break;
+        if (out.exact_steps == 0 && std::isnan(out.first_exact_abscissa))
+          out.first_exact_abscissa = l.spectral_abscissa;
+        dn = std::move(l.x);
+      }
+      // The Schur-form correction is exact only at the Schur solution; a large one (an
+      // ill-conditioned problem) is not trusted and the exact step is tried instead. Near the
+      // solution the full step is what the line search would choose (to O(||N||^2)), so the
+      // correction is taken whole, without the two products of the search; the exact step
+      // keeps the search (Newton-Kleinman far from the solution needs it).
+      double best_t = 1.0;
+      if (!from_schur) {
+        detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
+        detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
+        best_t =
+            exact_line_search(rx.squaredNorm(), (rx.array() * v.array()).sum(), v.squaredNorm());
+      }
+      const double step_norm = best_t * dn.norm();
+      if (from_schur && step_norm > kTrustedSchurCorrection * x.norm())
+        continue;
+      candidate = x + best_t * dn;
+      symmetrise(candidate);
+      care_residual_matrix(a, g, q, candidate, candidate_rx, gx);
+      const double candidate_residual = scale.relative(candidate, candidate_rx);
+      if (candidate_residual < residual) {
+        x.swap(candidate);
+        rx.swap(candidate_rx);
+        residual = candidate_residual;
+        out.moved += step_norm;
+        out.exact_steps += from_schur ? 0 : 1;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved)
+      break;
+    out.steps = step + 1;
+  }
+  return out;
+}
+
+// max Re lambda(A - G X), from its eigenvalues.
+double closed_loop_abscissa(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                            const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd closed_loop = a;
+  detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
+  return largest(detail::eigenvalues(closed_loop),
+                 [](const auto& lambda) { return lambda.real(); });
+}
+
+// Scaling X = alpha X~: A^T X~ + X~ A - X~ (alpha G) X~ + Q / alpha = 0, so that alpha G and
+// Q / alpha have equal norms.
+double care_scaling(double g_norm, double q_norm) {
+  return g_norm > 0.0 && q_norm > 0.0 ? std::sqrt(q_norm / g_norm) : 1.0;
+}
+
+// The Frobenius norm of the scaled Hamiltonian, at least 1: the scale of the near-axis test.
+double scaled_hamiltonian_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                               const Eigen::MatrixXd& q, double alpha) {
+  return std::max(1.0, std::sqrt(a.squaredNorm() * 2 + alpha * alpha * g.squaredNorm() +
+                                 q.squaredNorm() / (alpha * alpha)));
+}
+
+// Relative residual the sign-function solution must reach (after its Newton steps) to be
+// accepted; above it the Schur method is used. The Newton steps usually end near 1e-16.
+constexpr double kSignAcceptedResidual = 1e-13;
+
+// A least-squares basis with a reciprocal condition number at most this (10 ulp) is singular to
+// working precision: no method could tell it from a singular one, and the Schur method's own
+// test (rcond of Y1 below 1e-14) would refuse it as well, so the sign function's refusal stands.
+// Between this and the sign function's threshold the Schur method decides.
+constexpr double kConclusivelySingularBasis = 10.0 * std::numeric_limits<double>::epsilon();
+
+// The CARE by the matrix sign function (care_sign.hpp), refined by exact Newton-Kleinman steps
+// and checked: X must stabilise A - G X with every closed-loop eigenvalue farther from the axis
+// than the near-axis tolerance (near-axis problems are left to the Schur method, which reports
+// them) and reach kSignAcceptedResidual. On failure the result says why in `reason`, and
+// `conclusive` whether the failure shows that there is no stabilising solution (a converged
+// iteration whose basis is singular to working precision).
+RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                    const Eigen::MatrixXd& q, const RiccatiOptions& options,
+                                    bool& conclusive) {
+  conclusive = false;
+  RiccatiResult result;
+  result.method = RiccatiMethod::kSignFunction;
+  const CareScale scale{q.norm(), a.norm(), g.norm()};
+  const double alpha = care_scaling(scale.g_norm, scale.q_norm);
+  Eigen::MatrixXd x;
+  const detail::SignFunctionSolution sign =
+      detail::care_from_sign_function(a, alpha * g, q / alpha, options.max_sign_iterations, x);
+  result.sign_iterations = sign.iterations;
+  if (!sign.ok) {
+    conclusive = sign.singular_basis && sign.basis_rcond <= kConclusivelySingularBasis;
+    return no_stabilising_solution(
+        conclusive ? sign.why_not + ": no stabilising solution (is (A, B) stabilisable?)"
+                   : "matrix sign function: " + sign.why_not,
+        result);
+  }
+  x *= alpha;
+  Eigen::MatrixXd rx, gx;
+  care_residual_matrix(a, g, q, x, rx, gx);
+  double residual = scale.relative(x, rx);
+  const NewtonOutcome newton = refine_care(a, g, q, scale, options, nullptr, x, rx, residual);
+  result.newton_steps = newton.steps;
+  // The first exact step's Lyapunov solve has the closed-loop eigenvalues of the X it started
+  // from; they still describe X when the steps moved it by less than kUnmovedSolution.
+  result.closed_loop_abscissa =
+      !std::isnan(newton.first_exact_abscissa) && newton.moved <= kUnmovedSolution * x.norm()
+          ? newton.first_exact_abscissa
+          : closed_loop_abscissa(a, g, x);
+  const double near_axis = options.boundary_tolerance * scaled_hamiltonian_norm(a, g, q, alpha);
+  char why[200];
+  if (!(result.closed_loop_abscissa < 0.0)) {
+    std::snprintf(why, sizeof why,
+                  "matrix sign function: the solution does not stabilise A - G X (closed-loop "
+                  "abscissa %.3g)",
+                  result.closed_loop_abscissa);
+    return no_stabilising_solution(why, result);
+  }
+  if (-result.closed_loop_abscissa <= near_axis) {
+    std::snprintf(why, sizeof why,
+                  "matrix sign function: closed-loop eigenvalues within %.3g of the axis",
+                  -result.closed_loop_abscissa);
+    return no_stabilising_solution(why, result);
+  }
+  if (!(residual <= kSignAcceptedResidual)) {
+    std::snprintf(why, sizeof why,
+                  "matrix sign function: relative residual %.3g after %d Newton "
+                  "steps",
+                  residual, newton.steps);
+    return no_stabilising_solution(why, result);
+  }
+  result.status = RiccatiStatus::kOk;
+  result.x = std::move(x);
+  result.relative_residual = residual;
+  return result;
+}
+
+// The CARE by Laub's Schur method on the scaled Hamiltonian, refined by Newton steps and checked.
+RiccatiResult care_by_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                            const Eigen::MatrixXd& q, const RiccatiOptions& options) {
   RiccatiResult result;
   const int n = static_cast<int>(a.rows()), m = 2 * n;
   // Every array of the Schur solve lives in one block of doubles and one of integers: at the
@@ -310,9 +505,8 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   int* const pivots = bwork + m;
   int* const iwork = pivots + n;
 
-  // Scaling X = alpha X~: A^T X~ + X~ A - X~ (alpha G) X~ + Q / alpha = 0.
-  const double g_norm = g.norm(), q_norm = q.norm(), a_norm = a.norm();
-  const double alpha = g_norm > 0.0 && q_norm > 0.0 ? std::sqrt(q_norm / g_norm) : 1.0;
+  const CareScale scale{q.norm(), a.norm(), g.norm()};
+  const double alpha = care_scaling(scale.g_norm, scale.q_norm);
   Eigen::Map<Eigen::MatrixXd> h(h_data, m, m);
   h << a, -alpha * g, -q / alpha, -a.transpose();
 
@@ -354,9 +548,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   double closest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < m; ++i)
     closest = std::min(closest, std::abs(wr[i]));
-  const double h_norm =
-      std::max(1.0, std::sqrt(a.squaredNorm() * 2 + alpha * alpha * g.squaredNorm() +
-                              q.squaredNorm() / (alpha * alpha)));
+  const double h_norm = scaled_hamiltonian_norm(a, g, q, alpha);
   // Eigenvalues within the tolerance of the axis are not rejected outright: CAREX 2.8 has a
   // stabilising solution with Hamiltonian eigenvalues within 1e-10 ||H|| of it. The split must
   // be n / n, and the solution must pass the residual and closed-loop checks below; a near-axis
@@ -376,75 +568,15 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   }
   x *= alpha;
 
-  // Newton-Kleinman with exact line search (Benner & Byers 1998): N solves
-  // (A - G X)^T N + N (A - G X) = -R(X); then R(X + t N) = (1 - t) R(X) - t^2 N G N. Each step
-  // first tries the correction from the Hamiltonian's Schur form (no new Schur form); only if
-  // that does not lower the residual, the exact step with a Lyapunov solve of its own.
   // The residual matrix of the current X is kept: it is the right-hand side of the next step.
-  auto relative = [&](const Eigen::MatrixXd& xx, const Eigen::MatrixXd& residual_matrix) {
-    const double squared = xx.squaredNorm();
-    const double scale = q_norm + 2.0 * a_norm * std::sqrt(squared) + squared * g_norm;
-    return scale > 0.0 ? residual_matrix.norm() / scale : residual_matrix.norm();
-  };
-  Eigen::MatrixXd rx, candidate_rx, gx;
+  Eigen::MatrixXd rx, gx;
   care_residual_matrix(a, g, q, x, rx, gx);
-  double residual = relative(x, rx);
-  // An upper bound on ||X - X_schur||_F: the sum of the accepted corrections' norms.
-  double moved = 0.0;
-  int exact_steps = 0;
-  Eigen::MatrixXd closed_loop, gn, v, dn, candidate, t11;
-  for (int step = 0; step < options.max_newton_steps && residual > options.refinement_threshold;
-       ++step) {
-    if (step == 0)
-      t11 = h.topLeftCorner(n, n);
-    bool improved = false;
-    for (const bool from_schur : {true, false}) {
-      if (from_schur) {
-        if (!care_correction_from_schur(t11, vs, factor, rx, scratch, dn))
-          continue;
-      } else {
-        closed_loop = a;
-        detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
-        LyapunovResult l = solve_continuous_lyapunov(closed_loop, rx);
-        if (!l.ok())
-          break;
-        dn = std::move(l.x);
-      }
-      // The Schur-form correction is exact only at the Schur solution; a large one (an
-      // ill-conditioned problem) is not trusted and the exact step is tried instead. Near the
-      // solution the full step is what the line search would choose (to O(||N||^2)), so the
-      // correction is taken whole, without the two products of the search; the exact step
-      // keeps the search (Newton-Kleinman far from the solution needs it).
-      double best_t = 1.0;
-      if (!from_schur) {
-        detail::gemm('N', 'N', 1.0, g, dn, 0.0, gn);
-        detail::gemm('N', 'N', 1.0, dn, gn, 0.0, v);
-        best_t =
-            exact_line_search(rx.squaredNorm(), (rx.array() * v.array()).sum(), v.squaredNorm());
-      }
-      const double step_norm = best_t * dn.norm();
-      if (from_schur && step_norm > kTrustedSchurCorrection * x.norm())
-        continue;
-      candidate = x + best_t * dn;
-      symmetrise(candidate);
-      care_residual_matrix(a, g, q, candidate, candidate_rx, gx);
-      const double candidate_residual = relative(candidate, candidate_rx);
-      if (candidate_residual < residual) {
-        x.swap(candidate);
-        rx.swap(candidate_rx);
-        residual = candidate_residual;
-        moved += step_norm;
-        exact_steps += from_schur ? 0 : 1;
-        improved = true;
-        break;
-      }
-    }
-    if (!improved)
-      break;
-    result.newton_steps = step + 1;
-  }
-  if (exact_steps > 0) {
-    result.fallback = std::to_string(exact_steps) + " of " + std::to_string(result.newton_steps) +
+  double residual = scale.relative(x, rx);
+  const SchurCorrectionSource schur{h_data, vs, &factor};
+  const NewtonOutcome newton = refine_care(a, g, q, scale, options, &schur, x, rx, residual);
+  result.newton_steps = newton.steps;
+  if (newton.exact_steps > 0) {
+    result.fallback = std::to_string(newton.exact_steps) + " of " + std::to_string(newton.steps) +
                       " Newton steps solved a Lyapunov equation of their own (the correction "
                       "from the Schur form did not lower the residual)";
   }
@@ -452,11 +584,8 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   // (A - G Y2 Y1^{-1} = Y1 T11 Y1^{-1}), already computed; they are recomputed from A - G X when
   // the spectrum is near the axis or the Newton steps moved X noticeably.
   result.closed_loop_abscissa = -std::numeric_limits<double>::infinity();
-  if (near_axis || moved > kUnmovedSolution * x.norm()) {
-    closed_loop = a;
-    detail::gemm('N', 'N', -1.0, g, x, 1.0, closed_loop);
-    result.closed_loop_abscissa =
-        largest(detail::eigenvalues(closed_loop), [](const auto& lambda) { return lambda.real(); });
+  if (near_axis || newton.moved > kUnmovedSolution * x.norm()) {
+    result.closed_loop_abscissa = closed_loop_abscissa(a, g, x);
   } else {
     for (int i = 0; i < n; ++i)
       result.closed_loop_abscissa = std::max(result.closed_loop_abscissa, wr[i]);
@@ -486,6 +615,27 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   result.x = std::move(x);
   result.relative_residual = residual;
   return result;
+}
+
+// The method choice of RiccatiOptions::care_method: the sign function first above the small
+// Schur order (kAuto), the Schur method when it is abandoned (unless its failure was conclusive),
+// with the reason in `fallback`.
+RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                        const Eigen::MatrixXd& q, const RiccatiOptions& options) {
+  const bool sign_first =
+      options.care_method == CareMethod::kSignFunction ||
+      (options.care_method == CareMethod::kAuto && 2 * a.rows() > detail::kSmallSchurMaxOrder);
+  if (!sign_first)
+    return care_by_schur(a, g, q, options);
+  bool conclusive = false;
+  RiccatiResult by_sign = care_by_sign_function(a, g, q, options, conclusive);
+  if (by_sign.ok() || conclusive || options.care_method == CareMethod::kSignFunction)
+    return by_sign;
+  RiccatiResult by_schur = care_by_schur(a, g, q, options);
+  by_schur.sign_iterations = by_sign.sign_iterations;
+  const std::string abandoned = by_sign.reason + "; solved by the Hamiltonian Schur method";
+  by_schur.fallback = by_schur.fallback.empty() ? abandoned : abandoned + "; " + by_schur.fallback;
+  return by_schur;
 }
 
 }  // namespace

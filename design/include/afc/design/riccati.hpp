@@ -24,8 +24,18 @@ enum class DareMethod {
   kGeneralisedSchur,  ///< QZ on the symplectic pencil only
 };
 
+/// How solve_care computes the solution that Newton steps then refine.
+enum class CareMethod {
+  /// Hamiltonian Schur method up to n = 16 (the small-matrix routines, cheaper there than any
+  /// iteration); above, the matrix sign function, and the Schur method when the sign function
+  /// is abandoned (no convergence, a singular basis, or a solution that fails the checks).
+  kAuto,
+  kHamiltonianSchur,  ///< Laub's Schur method only
+  kSignFunction,      ///< the matrix sign function only (fails rather than fall back)
+};
+
 /// The method that produced a RiccatiResult.
-enum class RiccatiMethod { kHamiltonianSchur, kDoubling, kGeneralisedSchur };
+enum class RiccatiMethod { kHamiltonianSchur, kDoubling, kGeneralisedSchur, kSignFunction };
 
 struct RiccatiOptions {
   int max_newton_steps = 8;  ///< refinement after the Schur solve (stops when it stops helping)
@@ -37,6 +47,11 @@ struct RiccatiOptions {
   /// 1e-8, with a warning in `reason` (CAREX 2.8 is such a problem).
   double boundary_tolerance = 1e-10;
   DareMethod dare_method = DareMethod::kAuto;
+  CareMethod care_method = CareMethod::kAuto;
+  /// CARE sign function: at most this many Newton steps of the sign iteration (the problems of
+  /// the benchmark suite need 6-14; slow convergence means eigenvalues close to the axis, which
+  /// the Schur method handles and reports).
+  int max_sign_iterations = 25;
   /// DARE doubling: at most this many doubling steps (each squares the closed-loop contraction;
   /// 40 steps cover spectral radii up to 1 - 3e-11).
   int max_doubling_steps = 40;
@@ -58,17 +73,25 @@ struct RiccatiResult {
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
-  int doubling_steps = 0;  ///< DARE: doubling steps taken (also when it fell back to QZ)
+  int doubling_steps = 0;   ///< DARE: doubling steps taken (also when it fell back to QZ)
+  int sign_iterations = 0;  ///< CARE: sign-function steps taken (also when it fell back to Schur)
   /// The fallback taken on the way to a solution, empty if none: DARE (kAuto), why doubling was
-  /// abandoned for QZ; CARE, how many Newton steps needed a Lyapunov solve of their own because
-  /// the correction from the Schur form did not lower the residual.
+  /// abandoned for QZ; CARE (kAuto), why the sign function was abandoned for the Schur method,
+  /// and how many Newton steps needed a Lyapunov solve of their own because the correction from
+  /// the Schur form did not lower the residual.
   std::string fallback;
   bool ok() const { return status == RiccatiStatus::kOk; }
 };
 
-/// CARE with G = B R^{-1} B^T. Laub's Schur method on the Hamiltonian [A -G; -Q -A^T] (LAPACK
-/// dgees with the stable eigenvalues ordered first), after scaling X = alpha X~ so that alpha G
-/// and Q / alpha have equal norms, then Newton-Kleinman refinement with exact line search.
+/// CARE with G = B R^{-1} B^T, after scaling X = alpha X~ so that alpha G and Q / alpha have equal
+/// norms. Up to n = 16 (and with CareMethod::kHamiltonianSchur) Laub's Schur method on the
+/// Hamiltonian H = [A -G; -Q -A^T] (ordered real Schur form, stable eigenvalues first); above, by
+/// default, the matrix sign function of H (Newton iteration on the symmetric J H with
+/// determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
+/// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
+/// 1e-13; otherwise the Schur method runs and `fallback` says why. Either is followed by
+/// Newton-Kleinman refinement with exact line search while the residual is above
+/// `refinement_threshold`.
 RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});

@@ -1,0 +1,194 @@
+#include "care_sign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+// LAPACK (Fortran): LU factorisation and inverse, QR least squares.
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
+             const int* lwork, int* info);
+void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau, double* work,
+             const int* lwork, int* info);
+void dormqr_(const char* side, const char* trans, const int* m, const int* n, const int* k,
+             const double* a, const int* lda, const double* tau, double* c, const int* ldc,
+             double* work, const int* lwork, int* info, std::size_t, std::size_t);
+void dtrcon_(const char* norm, const char* uplo, const char* diag, const int* n, const double* a,
+             const int* lda, double* rcond, double* work, int* iwork, int* info, std::size_t,
+             std::size_t, std::size_t);
+void dtrtrs_(const char* uplo, const char* trans, const char* diag, const int* n, const int* nrhs,
+             const double* a, const int* lda, double* b, const int* ldb, int* info, std::size_t,
+             std::size_t, std::size_t);
+}
+
+namespace afc::design::detail {
+namespace {
+
+// Relative step ||W_{k+1} - W_k||_F / ||W_{k+1}||_F below which the iteration has converged:
+// the steps are pure Newton steps by then (no scaling), which converge quadratically, so the
+// iterate's own error is of the order of the square of the step before.
+constexpr double kConvergedStep = 1e-10;
+// Below this relative step the determinantal scaling is switched off: near convergence the
+// scale factor is 1 to within the step, and leaving it on would only add its rounding.
+constexpr double kStopScalingStep = 1e-2;
+// Once the unscaled steps are below this, a step that does not halve the previous one means the
+// iteration has reached its rounding level: further steps would not improve the iterate.
+constexpr double kStagnationStep = 1e-4;
+// The least-squares basis is treated as singular below this reciprocal condition number (the
+// Schur method's threshold for its basis).
+constexpr double kSingularBasis = 1e-14;
+
+}  // namespace
+
+SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                             const Eigen::MatrixXd& q, int max_iterations,
+                                             Eigen::MatrixXd& x) {
+  SignFunctionSolution out;
+  const int n = static_cast<int>(a.rows()), m = 2 * n;
+  // W = J H = [-Q -A^T; -A G] is symmetric, and so is every iterate: only its lower triangle is
+  // kept up to date.
+  Eigen::MatrixXd w(m, m), f(m, m);
+  w.topLeftCorner(n, n) = -q;
+  w.bottomLeftCorner(n, n) = -a;
+  w.bottomRightCorner(n, n) = g;
+  std::vector<int> pivots(static_cast<std::size_t>(m));
+  int info = 0, lwork = -1;
+  double query = 0.0;
+  dgetri_(&m, f.data(), &m, pivots.data(), &query, &lwork, &info);
+  lwork = std::max(m, static_cast<int>(query));
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+
+  bool scaling = true;
+  double previous_step = std::numeric_limits<double>::infinity();
+  bool converged = false;
+  for (int k = 0; k < max_iterations && !converged; ++k) {
+    // The inverse by LU with partial pivoting of the whole W: the symmetric indefinite
+    // factorisations (Bunch-Kaufman, rook) cost 0.55-0.7 of it but left residuals up to 80 times
+    // larger on the random benchmark CAREs (n = 20, 50), through their less accurate inverses.
+    f.triangularView<Eigen::Lower>() = w;
+    f.triangularView<Eigen::StrictlyUpper>() = f.transpose();
+    dgetrf_(&m, &m, f.data(), &m, pivots.data(), &info);
+    if (info > 0) {
+      out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
+      return out;
+    }
+    // Z <- (c Z + (c Z)^{-1}) / 2 with the determinantal scaling c = |det Z|^{-1/2n} (Byers;
+    // det Z = det W, as det J = 1) until the steps are small.
+    double log_det = 0.0;
+    for (int i = 0; i < m; ++i)
+      log_det += std::log(std::abs(f(i, i)));
+    double c = scaling ? std::exp(-log_det / m) : 1.0;
+    dgetri_(&m, f.data(), &m, pivots.data(), work.data(), &lwork, &info);
+    if (k == 0) {
+      // The first step scales by the Frobenius norms instead, c = (||Z^{-1}|| / ||Z||)^{1/2}
+      // (Kenney & Laub's norm scaling; ||Z|| = ||W||, J being orthogonal): the determinant is
+      // the geometric mean of all eigenvalue magnitudes, which the clustered bulk dominates,
+      // while the norms see the extremes. On the benchmark suite this saved 1-4 steps on the
+      // CAREX problems with widely spread Hamiltonian spectra (4.2: 13 -> 9) and cost at most
+      // one on random ones; from the second step on the determinant scaling is the better one.
+      double w_squared = 0.0;
+      for (int j = 0; j < m; ++j)
+        for (int i = j; i < m; ++i)
+          w_squared += (i == j ? 1.0 : 2.0) * w(i, j) * w(i, j);
+      c = std::sqrt(std::sqrt(f.squaredNorm() / w_squared));
+    }
+    if (info > 0 || !(c > 0.0) || !std::isfinite(c)) {
+      out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
+      return out;
+    }
+    // W <- (c W + J W^{-1} J / c) / 2, where J F J = [-F22 F21; F12 -F11] for F = W^{-1}: the
+    // lower triangle of each block, with F12 = F21^T read from the lower triangle of F (the
+    // computed inverse is symmetric only to rounding; reading one triangle keeps W symmetric
+    // and so the iterate Hamiltonian).
+    const double half_c = 0.5 * c, half_inverse = 0.5 / c;
+    double step_squared = 0.0, norm_squared = 0.0;
+    for (int j = 0; j < m; ++j) {
+      for (int i = j; i < m; ++i) {
+        double inverse_part;
+        if (j >= n)
+          inverse_part = -f(i - n, j - n);
+        else if (i >= n)
+          inverse_part = f(n + j, i - n);
+        else
+          inverse_part = -f(n + i, n + j);
+        const double updated = half_c * w(i, j) + half_inverse * inverse_part;
+        const double weight = i == j ? 1.0 : 2.0;
+        step_squared += weight * (updated - w(i, j)) * (updated - w(i, j));
+        norm_squared += weight * updated * updated;
+        w(i, j) = updated;
+      }
+    }
+    const double step = std::sqrt(step_squared / norm_squared);
+    out.iterations = k + 1;
+    if (!std::isfinite(step)) {
+      out.why_not = "the iteration overflowed";
+      return out;
+    }
+    converged = step <= kConvergedStep ||
+                (!scaling && step <= kStagnationStep && step > 0.5 * previous_step);
+    if (step <= kStopScalingStep)
+      scaling = false;
+    previous_step = step;
+  }
+  if (!converged) {
+    out.why_not = "the iteration did not converge in " + std::to_string(max_iterations) +
+                  " steps (Hamiltonian eigenvalues close to the axis)";
+    return out;
+  }
+
+  // S = sign(H) = -J W = [-W21 -W22; W11 W12], and (S + I) [I; X] = 0 reads
+  // [S12; S22 + I] X = -[S11 + I; S21], i.e. [-W22; W12 + I] X = [W21 - I; -W11].
+  w.triangularView<Eigen::StrictlyUpper>() = w.transpose();
+  Eigen::MatrixXd basis(m, n), rhs(m, n);
+  basis.topRows(n) = -w.bottomRightCorner(n, n);
+  basis.bottomRows(n) = w.topRightCorner(n, n);
+  basis.bottomRows(n).diagonal().array() += 1.0;
+  rhs.topRows(n) = w.bottomLeftCorner(n, n);
+  rhs.topRows(n).diagonal().array() -= 1.0;
+  rhs.bottomRows(n) = -w.topLeftCorner(n, n);
+
+  std::vector<double> tau(static_cast<std::size_t>(n));
+  int qr_lwork = -1;
+  dgeqrf_(&m, &n, basis.data(), &m, tau.data(), &query, &qr_lwork, &info);
+  qr_lwork = static_cast<int>(query);
+  dormqr_("L", "T", &m, &n, &n, basis.data(), &m, tau.data(), rhs.data(), &m, &query, &qr_lwork,
+          &info, 1, 1);
+  qr_lwork = std::max({qr_lwork, static_cast<int>(query), 3 * n});
+  if (static_cast<int>(work.size()) < qr_lwork)
+    work.resize(static_cast<std::size_t>(qr_lwork));
+  const int usable = static_cast<int>(work.size());
+  dgeqrf_(&m, &n, basis.data(), &m, tau.data(), work.data(), &usable, &info);
+  std::vector<int> iwork(static_cast<std::size_t>(n));
+  dtrcon_("1", "U", "N", &n, basis.data(), &m, &out.basis_rcond, work.data(), iwork.data(), &info,
+          1, 1, 1);
+  if (info != 0 || !(out.basis_rcond >= kSingularBasis)) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "the stable invariant subspace has a singular upper block (reciprocal "
+                  "condition of its basis %.2g)",
+                  out.basis_rcond);
+    out.why_not = why;
+    out.singular_basis = true;
+    return out;
+  }
+  dormqr_("L", "T", &m, &n, &n, basis.data(), &m, tau.data(), rhs.data(), &m, work.data(), &usable,
+          &info, 1, 1);
+  dtrtrs_("U", "N", "N", &n, &n, basis.data(), &m, rhs.data(), &m, &info, 1, 1, 1);
+  if (info != 0) {
+    out.why_not = "the stable invariant subspace has a singular upper block";
+    return out;
+  }
+  x = 0.5 * (rhs.topRows(n) + rhs.topRows(n).transpose());
+  if (!x.allFinite()) {
+    out.why_not = "the solution is not finite";
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace afc::design::detail

@@ -1,0 +1,203 @@
+// The CARE by the matrix sign function (CareMethod::kSignFunction, and kAuto above n = 16):
+// closed forms, agreement with the Schur method, and the refusals and fallbacks.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "../random_matrices.hpp"
+#include "afc/design/riccati.hpp"
+
+namespace afc::design {
+namespace {
+
+RiccatiOptions with_method(CareMethod method) {
+  RiccatiOptions o;
+  o.care_method = method;
+  return o;
+}
+
+Eigen::MatrixXd random_orthogonal(Eigen::Index n, std::mt19937& rng) {
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(test::random_matrix(n, n, rng)).householderQ();
+}
+
+// Decoupled scalar CAREs 2 a x - g x^2 + q = 0 rotated by an orthogonal U: A = U diag(a) U^T,
+// G = U diag(g) U^T, Q = U diag(q) U^T. The stabilising root of each is the one with
+// a - g x = -sqrt(a^2 + g q) < 0, x = (a + sqrt(a^2 + g q)) / g (x = -q / (2 a) when g = 0), so
+// X = U diag(x) U^T. Mixed signs of g make G indefinite (an H-infinity-type equation).
+struct RotatedScalarCare {
+  Eigen::MatrixXd a, g, q, x;
+  double abscissa = -1e300;  // max of -sqrt(a^2 + g q)
+};
+
+RotatedScalarCare rotated_scalar_care(int n, std::mt19937& rng, bool indefinite_g) {
+  std::uniform_real_distribution<double> a_dist(-3.0, 3.0), g_dist(0.2, 2.0), q_dist(0.5, 4.0);
+  Eigen::VectorXd a(n), g(n), q(n), x(n);
+  RotatedScalarCare c;
+  for (int i = 0; i < n; ++i) {
+    a[i] = a_dist(rng);
+    q[i] = q_dist(rng);
+    g[i] = g_dist(rng);
+    // Negative g with a^2 + g q >= a^2 / 2 >= 1/2: the root stays real (a solution exists).
+    if (indefinite_g && i % 3 == 0) {
+      a[i] = std::copysign(1.0 + std::abs(a[i]), a[i]);
+      g[i] = -0.25 * g[i] * a[i] * a[i] / q[i];
+    }
+    const double root = std::sqrt(a[i] * a[i] + g[i] * q[i]);
+    x[i] = (a[i] + root) / g[i];
+    c.abscissa = std::max(c.abscissa, -root);
+  }
+  const Eigen::MatrixXd u = random_orthogonal(n, rng);
+  c.a = u * a.asDiagonal() * u.transpose();
+  c.g = u * g.asDiagonal() * u.transpose();
+  c.q = u * q.asDiagonal() * u.transpose();
+  c.x = u * x.asDiagonal() * u.transpose();
+  for (Eigen::MatrixXd* m : {&c.g, &c.q, &c.x})
+    *m = (0.5 * (*m + m->transpose())).eval();
+  return c;
+}
+
+TEST(CareSign, RotatedScalarEquationsMatchTheirClosedForm) {
+  std::mt19937 rng(41);
+  for (int n : {17, 24, 40, 70}) {
+    for (bool indefinite : {false, true}) {
+      const RotatedScalarCare c = rotated_scalar_care(n, rng, indefinite);
+      for (CareMethod method : {CareMethod::kSignFunction, CareMethod::kAuto}) {
+        const RiccatiResult r = solve_care_with_g(c.a, c.g, c.q, with_method(method));
+        ASSERT_TRUE(r.ok()) << "n " << n << ": " << r.reason;
+        EXPECT_EQ(r.method, RiccatiMethod::kSignFunction) << r.fallback;
+        EXPECT_GT(r.sign_iterations, 0);
+        EXPECT_LT((r.x - c.x).norm() / c.x.norm(), 1e-13) << "n " << n;
+        EXPECT_LT(r.relative_residual, 1e-15);
+        EXPECT_NEAR(r.closed_loop_abscissa, c.abscissa, 1e-10 * std::abs(c.abscissa));
+        EXPECT_LT((r.x - r.x.transpose()).norm(), 1e-15 * r.x.norm());
+      }
+    }
+  }
+}
+
+TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
+  std::mt19937 rng(7);
+  for (int n : {17, 30, 50}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      // Open-loop unstable plants (abscissa +0.3) with 3 inputs and Q = C^T C of full rank.
+      const Eigen::MatrixXd a = test::random_hurwitz(n, rng, -0.3, 1.0 / std::sqrt(n));
+      const Eigen::MatrixXd b = test::random_matrix(n, 3, rng);
+      const Eigen::MatrixXd c = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+      const Eigen::MatrixXd q = c.transpose() * c;
+      const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(3, 3);
+      const RiccatiResult sign = solve_care(a, b, q, r, with_method(CareMethod::kSignFunction));
+      const RiccatiResult schur =
+          solve_care(a, b, q, r, with_method(CareMethod::kHamiltonianSchur));
+      ASSERT_TRUE(sign.ok()) << sign.reason;
+      ASSERT_TRUE(schur.ok()) << schur.reason;
+      EXPECT_EQ(schur.method, RiccatiMethod::kHamiltonianSchur);
+      EXPECT_EQ(schur.sign_iterations, 0);
+      // The stabilising solution is unique: both methods find it, to its conditioning.
+      EXPECT_LT((sign.x - schur.x).norm() / schur.x.norm(), 1e-9) << "n " << n;
+      EXPECT_LT(sign.relative_residual, 1e-14);
+      // The reported abscissa is that of A - G X, recomputed here.
+      const Eigen::MatrixXd closed_loop = a - b * b.transpose() * sign.x;
+      const double abscissa =
+          Eigen::EigenSolver<Eigen::MatrixXd>(closed_loop, false).eigenvalues().real().maxCoeff();
+      EXPECT_LT(abscissa, 0.0);
+      EXPECT_NEAR(sign.closed_loop_abscissa, abscissa, 1e-9 * (1.0 + std::abs(abscissa)));
+    }
+  }
+}
+
+// A 20-state plant whose first mode (eigenvalue +1) no input reaches and Q does not weight: the
+// Hamiltonian's stable eigenvector for it is [0; e1], so the stable subspace has a singular
+// upper block and no stabilising solution exists.
+TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
+  std::mt19937 rng(3);
+  const int n = 20;
+  Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n));
+  a.row(0).setZero();
+  a.col(0).setZero();
+  a(0, 0) = 1.0;
+  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
+  b.row(0).setZero();
+  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
+  q(0, 0) = 0.0;
+  for (CareMethod method : {CareMethod::kAuto, CareMethod::kSignFunction}) {
+    const RiccatiResult r =
+        solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2), with_method(method));
+    EXPECT_EQ(r.status, RiccatiStatus::kNoStabilisingSolution);
+    EXPECT_NE(r.reason.find("singular upper block"), std::string::npos) << r.reason;
+    EXPECT_EQ(r.method, RiccatiMethod::kSignFunction);
+    EXPECT_TRUE(r.x.size() == 0);
+  }
+  // The Schur method agrees that there is none.
+  const RiccatiResult schur = solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2),
+                                         with_method(CareMethod::kHamiltonianSchur));
+  EXPECT_EQ(schur.status, RiccatiStatus::kNoStabilisingSolution) << schur.reason;
+}
+
+// An undamped, uncontrollable and unweighted oscillator (eigenvalues +-2i) puts Hamiltonian
+// eigenvalues on the axis: the sign iteration cannot converge. kAuto hands the problem to the
+// Schur method, which reports the axis; kSignFunction reports its own failure.
+TEST(CareSign, EigenvaluesOnTheAxisFallBackToTheSchurMethod) {
+  std::mt19937 rng(5);
+  const int n = 18;
+  Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n));
+  a.topRows(2).setZero();
+  a.leftCols(2).setZero();
+  a(0, 1) = 2.0;
+  a(1, 0) = -2.0;
+  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
+  b.topRows(2).setZero();
+  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
+  q(0, 0) = q(1, 1) = 0.0;
+  const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(2, 2);
+  const RiccatiResult automatic = solve_care(a, b, q, r);
+  EXPECT_EQ(automatic.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_EQ(automatic.method, RiccatiMethod::kHamiltonianSchur);
+  EXPECT_GT(automatic.sign_iterations, 0);
+  EXPECT_NE(automatic.reason.find("imaginary axis"), std::string::npos) << automatic.reason;
+  const RiccatiResult sign = solve_care(a, b, q, r, with_method(CareMethod::kSignFunction));
+  EXPECT_EQ(sign.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_NE(sign.reason.find("matrix sign function"), std::string::npos) << sign.reason;
+}
+
+// Too few sign steps allowed: kAuto falls back to the Schur method, says so in `fallback`, and
+// still returns the closed-form solution.
+TEST(CareSign, IterationLimitFallsBackToTheSchurMethod) {
+  std::mt19937 rng(11);
+  const RotatedScalarCare c = rotated_scalar_care(30, rng, false);
+  RiccatiOptions o;
+  o.max_sign_iterations = 2;
+  const RiccatiResult r = solve_care_with_g(c.a, c.g, c.q, o);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.method, RiccatiMethod::kHamiltonianSchur);
+  EXPECT_EQ(r.sign_iterations, 2);
+  EXPECT_NE(r.fallback.find("did not converge in 2 steps"), std::string::npos) << r.fallback;
+  EXPECT_NE(r.fallback.find("Schur method"), std::string::npos) << r.fallback;
+  EXPECT_LT((r.x - c.x).norm() / c.x.norm(), 1e-13);
+  o.care_method = CareMethod::kSignFunction;
+  const RiccatiResult strict = solve_care_with_g(c.a, c.g, c.q, o);
+  EXPECT_EQ(strict.status, RiccatiStatus::kNoStabilisingSolution);
+  EXPECT_NE(strict.reason.find("did not converge"), std::string::npos) << strict.reason;
+}
+
+// Up to n = 16 kAuto keeps the small-matrix Schur method; kSignFunction still applies there.
+TEST(CareSign, SmallOrdersStayWithTheSchurMethodUnlessAsked) {
+  std::mt19937 rng(13);
+  const RotatedScalarCare c = rotated_scalar_care(8, rng, true);
+  const RiccatiResult automatic = solve_care_with_g(c.a, c.g, c.q);
+  ASSERT_TRUE(automatic.ok()) << automatic.reason;
+  EXPECT_EQ(automatic.method, RiccatiMethod::kHamiltonianSchur);
+  EXPECT_EQ(automatic.sign_iterations, 0);
+  const RiccatiResult sign =
+      solve_care_with_g(c.a, c.g, c.q, with_method(CareMethod::kSignFunction));
+  ASSERT_TRUE(sign.ok()) << sign.reason;
+  EXPECT_EQ(sign.method, RiccatiMethod::kSignFunction);
+  EXPECT_LT((sign.x - c.x).norm() / c.x.norm(), 1e-13);
+  EXPECT_LT((automatic.x - c.x).norm() / c.x.norm(), 1e-13);
+}
+
+}  // namespace
+}  // namespace afc::design
