@@ -133,12 +133,22 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
   Eigen::MatrixXd work;
   auto solve_for = [&](const Eigen::MatrixXd& rhs_q) {
     Eigen::MatrixXd c;
-    detail::gemm('N', 'N', 1.0, rhs_q, f.u, 0.0, work);
-    symmetric_product('T', 'N', -1.0, f.u, work, c);
+    if (f.identity_u) {
+      c = -rhs_q;
+    } else {
+      detail::gemm('N', 'N', 1.0, rhs_q, f.u, 0.0, work);
+      symmetric_product('T', 'N', -1.0, f.u, work, c);
+    }
     if (kind == Kind::kContinuous)
       detail::solve_quasi_triangular_lyapunov(f.t, c);
     else
       detail::solve_quasi_triangular_stein(f.t, c);
+    if (f.identity_u) {  // X = Y, made exactly symmetric as the congruence would
+      for (Eigen::Index j = 0; j < c.cols(); ++j)
+        for (Eigen::Index i = j + 1; i < c.rows(); ++i)
+          c(i, j) = c(j, i) = 0.5 * (c(i, j) + c(j, i));
+      return c;
+    }
     Eigen::MatrixXd x;
     detail::gemm('N', 'N', 1.0, f.u, c, 0.0, work);
     symmetric_product('N', 'T', 1.0, work, f.u, x);  // exactly symmetric

@@ -24,9 +24,38 @@ extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, doubl
 
 namespace afc::design::detail {
 
+namespace {
+
+bool upper_triangular(const Eigen::MatrixXd& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < a.rows(); ++i)
+      if (a(i, j) != 0.0)
+        return false;
+  return true;
+}
+
+}  // namespace
+
 RealSchurForm real_schur(const Eigen::MatrixXd& a) {
   RealSchurForm f;
   const int n = static_cast<int>(a.rows());
+  if (upper_triangular(a)) {
+    // Already a real Schur form with 1 x 1 blocks: dgees would spend its Hessenberg reduction,
+    // orthogonal factor and QR sweeps to return it unchanged, and the callers their congruences
+    // with U = I (skipping both cut the benchmark's triangular Lyapunov equation of order 50
+    // from 1.03 to 0.54-0.58 of SLICOT's time, measured).
+    f.t = a;
+    f.u = Eigen::MatrixXd::Identity(n, n);
+    f.identity_u = true;
+    f.blocks.reserve(static_cast<std::size_t>(n));
+    f.eigenvalues.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      f.blocks.push_back({i, 1});
+      f.eigenvalues.emplace_back(a(i, i), 0.0);
+    }
+    f.ok = true;
+    return f;
+  }
   f.t = a;
   f.u.resize(a.rows(), a.rows());
   int sdim = 0, info = 0;

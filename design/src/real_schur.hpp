@@ -29,8 +29,14 @@ struct RealSchurForm {
   Eigen::MatrixXd u;  ///< orthogonal
   std::vector<DiagonalBlock> blocks;
   std::vector<std::complex<double>> eigenvalues;  ///< in block order
+  /// U is the identity: A was upper triangular already (all entries below the diagonal exactly
+  /// zero), so T = A and callers can skip the transformations by U.
+  bool identity_u = false;
 };
 
+/// The real Schur form of A: A itself when it is upper triangular (no factorisation: such as the
+/// papers' chains of integrators and any A given in triangular coordinates), else the small-matrix
+/// routines up to order 32 and LAPACK dgees above or when they decline.
 RealSchurForm real_schur(const Eigen::MatrixXd& a);
 
 /// Eigenvalues of a square M, no vectors: the small-matrix QR iteration up to order 32

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <random>
 
 #include "../random_matrices.hpp"
@@ -53,6 +54,46 @@ TEST(Lyapunov, RandomStableProblemsHaveTinyRelativeResidual) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     EXPECT_LT(residual_of_random_problem(10, seed), 1e-14) << "n = 10, seed " << seed;
     EXPECT_LT(residual_of_random_problem(50, seed), 1e-14) << "n = 50, seed " << seed;
+  }
+}
+
+// An upper triangular A is its own Schur form (real_schur skips the factorisation): the solution
+// must be the one of the same equation in rotated coordinates, A' = V^T A V, Q' = V^T Q V,
+// X = V X' V^T, which goes through the full Schur method.
+TEST(Lyapunov, UpperTriangularAAgreesWithItsRotatedEquation) {
+  std::mt19937 rng(17);
+  for (int n : {3, 12, 40, 60}) {
+    Eigen::MatrixXd a = test::random_matrix(n, n, rng, 0.3).triangularView<Eigen::StrictlyUpper>();
+    std::uniform_real_distribution<double> diagonal(-2.0, -0.1);
+    for (int i = 0; i < n; ++i)
+      a(i, i) = diagonal(rng);
+    const Eigen::MatrixXd c = test::random_matrix(n, n, rng);
+    const Eigen::MatrixXd q = c.transpose() * c;
+    const Eigen::MatrixXd v =
+        Eigen::HouseholderQR<Eigen::MatrixXd>(test::random_matrix(n, n, rng)).householderQ();
+    const Eigen::MatrixXd a_rotated = v.transpose() * a * v;
+    const Eigen::MatrixXd q_rotated = (v.transpose() * q * v).eval();
+    const Eigen::MatrixXd q_rotated_sym = 0.5 * (q_rotated + q_rotated.transpose());
+    for (bool discrete : {false, true}) {
+      // Discrete: scale A into the unit disc (spectral radius = max |a_ii| = 0.9 max|a_ii| / 2).
+      const double s = discrete ? 0.45 : 1.0;
+      const LyapunovResult r =
+          discrete ? solve_discrete_lyapunov(s * a, q) : solve_continuous_lyapunov(a, q);
+      const LyapunovResult rotated = discrete
+                                         ? solve_discrete_lyapunov(s * a_rotated, q_rotated_sym)
+                                         : solve_continuous_lyapunov(a_rotated, q_rotated_sym);
+      ASSERT_TRUE(r.ok()) << r.reason;
+      ASSERT_TRUE(rotated.ok()) << rotated.reason;
+      const Eigen::MatrixXd back = v * rotated.x * v.transpose();
+      EXPECT_LT((r.x - back).norm() / back.norm(), 1e-11) << "n " << n << " discrete " << discrete;
+      EXPECT_LT(r.relative_residual, 1e-15);
+      EXPECT_EQ((r.x - r.x.transpose()).norm(), 0.0);
+      const double expected_abscissa =
+          discrete ? s * a.diagonal().cwiseAbs().maxCoeff() : a.diagonal().maxCoeff();
+      EXPECT_DOUBLE_EQ(r.spectral_abscissa, expected_abscissa);
+      // The rotated matrix's eigenvalues carry the rounding of a non-normal QR iteration.
+      EXPECT_NEAR(r.spectral_abscissa, rotated.spectral_abscissa, 1e-9);
+    }
   }
 }
 
