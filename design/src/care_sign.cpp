@@ -5,10 +5,17 @@
 #include <cstddef>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <vector>
 
 // LAPACK (Fortran): LU factorisation and inverse, QR least squares.
 extern "C" {
+void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
+            const double* x, const int* incx, const double* beta, double* y, const int* incy,
+            std::size_t);
+void dgemv_(const char* trans, const int* m, const int* n, const double* alpha, const double* a,
+            const int* lda, const double* x, const int* incx, const double* beta, double* y,
+            const int* incy, std::size_t);
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
              const int* lwork, int* info);
@@ -41,6 +48,56 @@ constexpr double kStagnationStep = 1e-4;
 // The least-squares basis is treated as singular below this reciprocal condition number (the
 // Schur method's threshold for its basis).
 constexpr double kSingularBasis = 1e-14;
+// The first steps are scaled by the spectral radii instead of the determinant. Sign steps per
+// problem, determinantal scaling throughout against spectral for the first three: CAREX 3.1,
+// 3.2, 4.1, 4.2, 4.3 7, 6, 9, 13, 11 against 6, 5, 7, 7, 8; twelve random CAREs (n = 20, 50, 80)
+// 100 against 99 in all. Later steps keep the determinant, which costs nothing extra.
+constexpr int kSpectralScalingSteps = 3;
+// Power-method steps per spectral-radius estimate, the first third discarded as burn-in.
+constexpr int kPowerSteps = 14;
+
+// u = W v for the symmetric W of which the lower triangle is stored (BLAS dsymv).
+void symmetric_lower_product(int m, const double* w, const double* v, double* u) {
+  const double one = 1.0, zero = 0.0;
+  const int inc = 1;
+  dsymv_("L", &m, &one, w, &m, v, &inc, &zero, u, &inc, 1);
+}
+
+// u = F v for a general F (BLAS dgemv).
+void general_product(int m, const double* f, const double* v, double* u) {
+  const double one = 1.0, zero = 0.0;
+  const int inc = 1;
+  dgemv_("N", &m, &m, &one, f, &m, v, &inc, &zero, u, &inc, 1);
+}
+
+// log rho(M) by the power method from a fixed start: the mean log growth of the normalised
+// iterate over the last two thirds of kPowerSteps steps. Rough (a complex dominant pair makes the
+// growth oscillate), which is all a scale factor needs. apply(v, u) sets u = M v; `v` and `u`
+// are work vectors of length m.
+template <typename Apply>
+double log_spectral_radius(int m, double* v, double* u, const Apply& apply) {
+  double norm = 0.0;
+  for (int i = 0; i < m; ++i)
+    v[i] = 1.0 / (1.0 + i), norm += v[i] * v[i];
+  for (int i = 0; i < m; ++i)
+    v[i] /= std::sqrt(norm);
+  double log_growth = 0.0;
+  int counted = 0;
+  for (int step = 0; step < kPowerSteps; ++step) {
+    apply(v, u);
+    double squared = 0.0;
+    for (int i = 0; i < m; ++i)
+      squared += u[i] * u[i];
+    const double growth = std::sqrt(squared);
+    if (!(growth > 0.0) || !std::isfinite(growth))
+      return std::log(growth);  // zero: -inf (c becomes inf and is refused); NaN stays NaN
+    if (step >= kPowerSteps / 3)
+      log_growth += std::log(growth), ++counted;
+    for (int i = 0; i < m; ++i)
+      v[i] = u[i] / growth;
+  }
+  return log_growth / counted;
+}
 
 }  // namespace
 
@@ -62,6 +119,7 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   lwork = std::max(m, static_cast<int>(query));
   std::vector<double> work(static_cast<std::size_t>(lwork));
 
+  std::vector<double> probe(static_cast<std::size_t>(m)), image(probe.size()), turned(probe.size());
   bool scaling = true;
   double previous_step = std::numeric_limits<double>::infinity();
   bool converged = false;
@@ -76,25 +134,32 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
       out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
       return out;
     }
-    // Z <- (c Z + (c Z)^{-1}) / 2 with the determinantal scaling c = |det Z|^{-1/2n} (Byers;
-    // det Z = det W, as det J = 1) until the steps are small.
+    // Z <- (c Z + (c Z)^{-1}) / 2, scaled until the steps are small: first by the spectral
+    // radii (below), then by the determinant, c = |det Z|^{-1/2n} (Byers; det Z = det W, as
+    // det J = 1).
     double log_det = 0.0;
     for (int i = 0; i < m; ++i)
       log_det += std::log(std::abs(f(i, i)));
     double c = scaling ? std::exp(-log_det / m) : 1.0;
     dgetri_(&m, f.data(), &m, pivots.data(), work.data(), &lwork, &info);
-    if (k == 0) {
-      // The first step scales by the Frobenius norms instead, c = (||Z^{-1}|| / ||Z||)^{1/2}
-      // (Kenney & Laub's norm scaling; ||Z|| = ||W||, J being orthogonal): the determinant is
-      // the geometric mean of all eigenvalue magnitudes, which the clustered bulk dominates,
-      // while the norms see the extremes. On the benchmark suite this saved 1-4 steps on the
-      // CAREX problems with widely spread Hamiltonian spectra (4.2: 13 -> 9) and cost at most
-      // one on random ones; from the second step on the determinant scaling is the better one.
-      double w_squared = 0.0;
-      for (int j = 0; j < m; ++j)
-        for (int i = j; i < m; ++i)
-          w_squared += (i == j ? 1.0 : 2.0) * w(i, j) * w(i, j);
-      c = std::sqrt(std::sqrt(f.squaredNorm() / w_squared));
+    if (scaling && k < kSpectralScalingSteps) {
+      // Spectral scaling c = (rho(Z^{-1}) / rho(Z))^{1/2} (Kenney & Laub), which maps the
+      // extreme eigenvalue magnitudes symmetrically about 1; the determinant is the geometric
+      // mean of all of them, which the bulk dominates when the spectrum is spread. Z v =
+      // -J (W v) and Z^{-1} v = W^{-1} (J v).
+      const double log_rho =
+          log_spectral_radius(m, probe.data(), image.data(), [&](const double* v, double* u) {
+            symmetric_lower_product(m, w.data(), v, u);
+            for (int i = 0; i < n; ++i)
+              std::swap(u[i], u[n + i]), u[i] = -u[i];
+          });
+      const double log_rho_inverse =
+          log_spectral_radius(m, probe.data(), image.data(), [&](const double* v, double* u) {
+            for (int i = 0; i < n; ++i)
+              turned[i] = v[n + i], turned[n + i] = -v[i];
+            general_product(m, f.data(), turned.data(), u);
+          });
+      c = std::exp(0.5 * (log_rho_inverse - log_rho));
     }
     if (info > 0 || !(c > 0.0) || !std::isfinite(c)) {
       out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
