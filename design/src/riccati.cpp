@@ -445,7 +445,20 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
   Eigen::MatrixXd rx, gx;
   care_residual_matrix(a, g, q, x, rx, gx);
   double residual = scale.relative(x, rx);
-  const NewtonOutcome newton = refine_care(a, g, q, scale, options, nullptr, x, rx, residual);
+  // One exact Newton step is always taken: the sign function is not backward stable, and on
+  // problems with a low-rank Q its solution had residuals up to 160 times SLICOT's and forward
+  // errors up to 200 times larger while below the refinement threshold. The step's Lyapunov
+  // solve also provides the closed-loop eigenvalues. Further steps follow the usual rule.
+  RiccatiOptions forced = options;
+  forced.refinement_threshold = 0.0;
+  forced.max_newton_steps = std::min(1, options.max_newton_steps);
+  NewtonOutcome newton = refine_care(a, g, q, scale, forced, nullptr, x, rx, residual);
+  const NewtonOutcome more = refine_care(a, g, q, scale, options, nullptr, x, rx, residual);
+  newton.steps += more.steps;
+  newton.exact_steps += more.exact_steps;
+  newton.moved += more.moved;
+  if (std::isnan(newton.first_exact_abscissa))
+    newton.first_exact_abscissa = more.first_exact_abscissa;
   result.newton_steps = newton.steps;
   // The first exact step's Lyapunov solve has the closed-loop eigenvalues of the X it started
   // from; they still describe X when the steps moved it by less than kUnmovedSolution.

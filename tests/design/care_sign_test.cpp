@@ -82,11 +82,14 @@ TEST(CareSign, RotatedScalarEquationsMatchTheirClosedForm) {
 TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
   std::mt19937 rng(7);
   for (int n : {17, 30, 50}) {
-    for (int trial = 0; trial < 3; ++trial) {
-      // Open-loop unstable plants (abscissa +0.3) with 3 inputs and Q = C^T C of full rank.
+    for (int trial = 0; trial < 4; ++trial) {
+      // Open-loop unstable plants (abscissa +0.3) with 3 inputs and Q = C^T C of full rank, or
+      // of rank 2 (odd trials: the ill-conditioned case where the unrefined sign-function
+      // solution had residuals up to 160 times the Schur method's).
       const Eigen::MatrixXd a = test::random_hurwitz(n, rng, -0.3, 1.0 / std::sqrt(n));
       const Eigen::MatrixXd b = test::random_matrix(n, 3, rng);
-      const Eigen::MatrixXd c = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+      const Eigen::MatrixXd c =
+          test::random_matrix(trial % 2 == 1 ? 2 : n, n, rng, 1.0 / std::sqrt(n));
       const Eigen::MatrixXd q = c.transpose() * c;
       const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(3, 3);
       const RiccatiResult sign = solve_care(a, b, q, r, with_method(CareMethod::kSignFunction));
@@ -96,9 +99,13 @@ TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
       ASSERT_TRUE(schur.ok()) << schur.reason;
       EXPECT_EQ(schur.method, RiccatiMethod::kHamiltonianSchur);
       EXPECT_EQ(schur.sign_iterations, 0);
-      // The stabilising solution is unique: both methods find it, to its conditioning.
-      EXPECT_LT((sign.x - schur.x).norm() / schur.x.norm(), 1e-9) << "n " << n;
-      EXPECT_LT(sign.relative_residual, 1e-14);
+      // The stabilising solution is unique: both methods find it, to its conditioning (the
+      // rank-2 Q makes X ill-conditioned).
+      EXPECT_LT((sign.x - schur.x).norm() / schur.x.norm(), trial % 2 == 1 ? 1e-5 : 1e-9)
+          << "n " << n;
+      // As accurate as the Schur method (backward error), thanks to its Newton step.
+      EXPECT_LE(sign.relative_residual, 10.0 * std::max(schur.relative_residual, 1e-18))
+          << "n " << n << " trial " << trial;
       // The reported abscissa is that of A - G X, recomputed here.
       const Eigen::MatrixXd closed_loop = a - b * b.transpose() * sign.x;
       const double abscissa =
@@ -112,6 +119,35 @@ TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
 // A 20-state plant whose first mode (eigenvalue +1) no input reaches and Q does not weight: the
 // Hamiltonian's stable eigenvector for it is [0; e1], so the stable subspace has a singular
 // upper block and no stabilising solution exists.
+// Random plants (A with entries N(0, 1/n), one or two inputs) and a rank-2 Q = C^T C: X is
+// ill-conditioned, and the unrefined sign-function solution had residuals up to 160 times the
+// Schur method's. With its Newton step it must be within 10 times on every problem. On some of
+// these the sign function's solution does not stabilise A - G X; kAuto then uses the Schur
+// method, so the default agrees with the Schur method on every problem.
+TEST(CareSign, LowRankWeightsAreAsAccurateAsTheSchurMethod) {
+  std::mt19937 rng(99);
+  int compared = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 17 + 3 * (trial % 8);
+    const Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+    const Eigen::MatrixXd b = test::random_matrix(n, 1 + trial % 2, rng);
+    const Eigen::MatrixXd c = test::random_matrix(2, n, rng);
+    const Eigen::MatrixXd g = b * b.transpose(), q = c.transpose() * c;
+    const RiccatiResult sign = solve_care_with_g(a, g, q);
+    const RiccatiResult schur =
+        solve_care_with_g(a, g, q, with_method(CareMethod::kHamiltonianSchur));
+    // Random plants of this kind are often numerically unstabilisable: both must then refuse.
+    EXPECT_EQ(sign.ok(), schur.ok())
+        << "trial " << trial << ": " << sign.reason << " / " << schur.reason;
+    if (!sign.ok() || !schur.ok())
+      continue;
+    compared += sign.method == RiccatiMethod::kSignFunction ? 1 : 0;
+    EXPECT_LE(sign.relative_residual, 10.0 * std::max(schur.relative_residual, 1e-18))
+        << "trial " << trial << " n " << n;
+  }
+  EXPECT_GE(compared, 8);
+}
+
 TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
   std::mt19937 rng(3);
   const int n = 20;

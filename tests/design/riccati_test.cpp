@@ -180,6 +180,8 @@ TEST(Care, SchurFormNewtonStepOnlyLowersTheResidual) {
     RiccatiOptions schur_only, always;
     schur_only.refinement_threshold = 1.0;
     always.refinement_threshold = 0.0;
+    // The Schur method at every order (kAuto would take the sign function at n = 40).
+    schur_only.care_method = always.care_method = CareMethod::kHamiltonianSchur;
     const RiccatiResult plain = solve_care(a, b, q, rr, schur_only),
                         refined = solve_care(a, b, q, rr, always);
     ASSERT_TRUE(plain.ok() && refined.ok()) << plain.reason << refined.reason;

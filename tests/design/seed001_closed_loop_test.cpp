@@ -8,8 +8,8 @@
 #include "afc/design/lyapunov.hpp"
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
-#include "afc/runtime/schemes/observer_it2_fnn.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "afc/runtime/schemes/observer_it2_fnn.hpp"
 
 namespace afc::design {
 namespace {

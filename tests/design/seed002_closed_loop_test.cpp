@@ -7,8 +7,8 @@
 
 #include "afc/design/plants/inverted_pendulum.hpp"
 #include "afc/design/sim/simulator.hpp"
-#include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "afc/runtime/schemes/hybrid_petri_fnn.hpp"
 
 namespace afc::design {
 namespace {

@@ -8,8 +8,8 @@
 #include "afc/design/lyapunov.hpp"
 #include "afc/design/plants/gyroscope.hpp"
 #include "afc/design/sim/simulator.hpp"
-#include "afc/runtime/schemes/hinf_tracking.hpp"
 #include "afc/examples/paper_parameters.hpp"
+#include "afc/runtime/schemes/hinf_tracking.hpp"
 
 namespace afc::design {
 namespace {

@@ -6,9 +6,9 @@
 
 #include "afc/design/plants/robots.hpp"
 #include "afc/design/sim/simulator.hpp"
+#include "afc/examples/paper_parameters.hpp"
 #include "afc/runtime/schemes/feedback_linearisation.hpp"
 #include "afc/runtime/schemes/mimo_regularised_fuzzy.hpp"
-#include "afc/examples/paper_parameters.hpp"
 
 namespace afc::design {
 namespace {
