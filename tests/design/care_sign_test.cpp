@@ -85,7 +85,7 @@ TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
     for (int trial = 0; trial < 4; ++trial) {
       // Open-loop unstable plants (abscissa +0.3) with 3 inputs and Q = C^T C of full rank, or
       // of rank 2 (odd trials: the ill-conditioned case where the unrefined sign-function
-      // solution had residuals up to 160 times the Schur method's).
+      // solution had residuals up to 170 times the Schur method's).
       const Eigen::MatrixXd a = test::random_hurwitz(n, rng, -0.3, 1.0 / std::sqrt(n));
       const Eigen::MatrixXd b = test::random_matrix(n, 3, rng);
       const Eigen::MatrixXd c =
@@ -120,7 +120,7 @@ TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
 // Hamiltonian's stable eigenvector for it is [0; e1], so the stable subspace has a singular
 // upper block and no stabilising solution exists.
 // Random plants (A with entries N(0, 1/n), one or two inputs) and a rank-2 Q = C^T C: X is
-// ill-conditioned, and the unrefined sign-function solution had residuals up to 160 times the
+// ill-conditioned, and the unrefined sign-function solution had residuals up to 170 times the
 // Schur method's. With its Newton step it must be within 10 times on every problem. On some of
 // these the sign function's solution does not stabilise A - G X; kAuto then uses the Schur
 // method, so the default agrees with the Schur method on every problem.

@@ -85,6 +85,30 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
           .out);
   EXPECT_EQ(care["method"], care["newton_steps"].get<int>() > 0 ? "schur+newton" : "schur");
   EXPECT_FALSE(care.contains("doubling_steps"));
+  EXPECT_FALSE(care.contains("sign_iterations"));
+
+  // Above n = 16 the matrix sign function, with its Newton step: 17 decoupled integrators
+  // x' = u with Q = R = 1, whose X is the identity (2 x 0 - x^2 + 1 = 0).
+  std::string a = "[", identity = "[";
+  for (int i = 0; i < 17; ++i) {
+    std::string zero_row = "[", unit_row = "[";
+    for (int j = 0; j < 17; ++j) {
+      zero_row += std::string(j ? "," : "") + "0";
+      unit_row += std::string(j ? "," : "") + (i == j ? "1" : "0");
+    }
+    a += std::string(i ? "," : "") + zero_row + "]";
+    identity += std::string(i ? "," : "") + unit_row + "]";
+  }
+  a += "]";
+  identity += "]";
+  const Outcome large =
+      solve("care", "{\"A\": " + a + ", \"G\": " + identity + ", \"Q\": " + identity + "}");
+  ASSERT_EQ(large.code, 0) << large.err;
+  const nlohmann::json sign = nlohmann::json::parse(large.out);
+  EXPECT_EQ(sign["method"], sign["newton_steps"].get<int>() > 0 ? "sign+newton" : "sign");
+  EXPECT_GT(sign["sign_iterations"].get<int>(), 0);
+  EXPECT_NEAR(sign["X"][16][16].get<double>(), 1.0, 1e-14);
+  EXPECT_NEAR(sign["closed_loop_abscissa"].get<double>(), -1.0, 1e-12);
 
   // x^2 - x - 1 = 0 by doubling (A = B = Q = R = 1).
   const nlohmann::json dare = nlohmann::json::parse(

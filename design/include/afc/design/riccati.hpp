@@ -69,7 +69,8 @@ struct RiccatiResult {
   /// Schur solution); computed from A - G X (A - B K) itself when the Newton steps moved X by
   /// more than 1e-8 relative (CARE: the sum of the accepted corrections' norms, a bound on the
   /// move) or (CARE) the spectrum is near the imaginary axis, and always for a DARE solved by
-  /// doubling.
+  /// doubling. CARE by the sign function: from the Schur form of the first Newton step's
+  /// Lyapunov equation (A - G X at the sign solution), or from A - G X if the steps moved X more.
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
@@ -91,7 +92,8 @@ struct RiccatiResult {
 /// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
 /// 1e-13; otherwise the Schur method runs and `fallback` says why. Either is followed by
 /// Newton-Kleinman refinement with exact line search while the residual is above
-/// `refinement_threshold`.
+/// `refinement_threshold`; the sign function's solution always by at least one exact step (it is
+/// not backward stable; the step brings its residual to the Schur method's level).
 RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});
