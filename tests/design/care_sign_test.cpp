@@ -219,6 +219,32 @@ TEST(CareSign, IterationLimitFallsBackToTheSchurMethod) {
   EXPECT_NE(strict.reason.find("did not converge"), std::string::npos) << strict.reason;
 }
 
+// G = 0 leaves A^T X + X A + Q = 0: for a Hurwitz A its solution is the Lyapunov equation's;
+// Q = 0 with a Hurwitz A gives X = 0. An unstable A with G = 0 has no stabilising solution.
+TEST(CareSign, DegenerateWeightsReduceToTheirClosedForms) {
+  std::mt19937 rng(23);
+  const int n = 24;
+  const Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.4, 1.0 / std::sqrt(n));
+  const Eigen::MatrixXd c = test::random_matrix(n, n, rng);
+  const Eigen::MatrixXd q = c.transpose() * c, zero = Eigen::MatrixXd::Zero(n, n);
+  const LyapunovResult lyapunov = solve_continuous_lyapunov(a, q);
+  ASSERT_TRUE(lyapunov.ok()) << lyapunov.reason;
+  const RiccatiResult no_input = solve_care_with_g(a, zero, q);
+  ASSERT_TRUE(no_input.ok()) << no_input.reason;
+  EXPECT_EQ(no_input.method, RiccatiMethod::kSignFunction) << no_input.fallback;
+  EXPECT_LT((no_input.x - lyapunov.x).norm() / lyapunov.x.norm(), 1e-12);
+  EXPECT_NEAR(no_input.closed_loop_abscissa, lyapunov.spectral_abscissa, 1e-12);
+
+  const Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
+  const RiccatiResult no_weight = solve_care_with_g(a, b * b.transpose(), zero);
+  ASSERT_TRUE(no_weight.ok()) << no_weight.reason;
+  EXPECT_LT(no_weight.x.norm(), 1e-13);
+
+  const Eigen::MatrixXd unstable = a + 0.8 * Eigen::MatrixXd::Identity(n, n);
+  const RiccatiResult refused = solve_care_with_g(unstable, zero, q);
+  EXPECT_EQ(refused.status, RiccatiStatus::kNoStabilisingSolution) << refused.reason;
+}
+
 // Up to n = 16 kAuto keeps the small-matrix Schur method; kSignFunction still applies there.
 TEST(CareSign, SmallOrdersStayWithTheSchurMethodUnlessAsked) {
   std::mt19937 rng(13);
