@@ -113,6 +113,14 @@ Eigen::MatrixXd control_weight(const Eigen::MatrixXd& b, const Eigen::LLT<Eigen:
   return g;
 }
 
+// `r` completed as a success with the solution and its relative residual.
+RiccatiResult solved(RiccatiResult r, Eigen::MatrixXd x, double relative_residual) {
+  r.status = RiccatiStatus::kOk;
+  r.x = std::move(x);
+  r.relative_residual = relative_residual;
+  return r;
+}
+
 RiccatiResult no_stabilising_solution(std::string reason, RiccatiResult r = {}) {
   r.status = RiccatiStatus::kNoStabilisingSolution;
   r.reason = std::move(reason);
@@ -489,10 +497,7 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
                   residual, newton.steps);
     return no_stabilising_solution(why, result);
   }
-  result.status = RiccatiStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  return solved(std::move(result), std::move(x), residual);
 }
 
 // The CARE by Laub's Schur method on the scaled Hamiltonian, refined by Newton steps and checked.
@@ -625,10 +630,7 @@ RiccatiResult care_by_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                   closest, result.closed_loop_abscissa);
     result.reason = warning;
   }
-  result.status = RiccatiStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  return solved(std::move(result), std::move(x), residual);
 }
 
 // The method choice of RiccatiOptions::care_method: the sign function first above the small
@@ -842,10 +844,7 @@ RiccatiResult dare_by_doubling(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
     result.reason = why;
     return result;
   }
-  result.status = RiccatiStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  return solved(std::move(result), std::move(x), residual);
 }
 
 RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -915,10 +914,7 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
   if (!(result.closed_loop_abscissa < 1.0)) {
     return no_stabilising_solution("the computed solution does not stabilise A - B K");
   }
-  result.status = RiccatiStatus::kOk;
-  result.x = std::move(x);
-  result.relative_residual = residual;
-  return result;
+  return solved(std::move(result), std::move(x), residual);
 }
 
 }  // namespace
