@@ -1,5 +1,6 @@
 #include "solve_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -59,6 +60,8 @@ nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation
     j["doubling_steps"] = r.doubling_steps;
   else if (r.sign_iterations > 0)
     j["sign_iterations"] = r.sign_iterations;
+  if (std::isfinite(r.basis_rcond))
+    j["basis_rcond"] = r.basis_rcond;
   if (!r.reason.empty())  // a solved problem's reason is a warning (CARE: near-axis spectrum)
     j["warning"] = r.reason;
   return j;

@@ -151,18 +151,22 @@ class BasisFactor {
     if (n_ <= kSmallBasis) {
       small_.compute(block);
       const Eigen::MatrixXd inverse = small_.inverse();
-      const double rcond = 1.0 / (y1_norm * inverse.cwiseAbs().colwise().sum().maxCoeff());
-      return rcond >= kSingularBasis;
+      rcond_ = 1.0 / (y1_norm * inverse.cwiseAbs().colwise().sum().maxCoeff());
+      return rcond_ >= kSingularBasis;  // false for NaN too
     }
     Eigen::Map<Eigen::MatrixXd>(lu_, n_, n_) = block;
     int info = 0;
+    rcond_ = 0.0;
     dgetrf_(&n_, &n_, lu_, &n_, pivots_, &info);
     if (info != 0)
       return false;
-    double rcond = 0.0;
-    dgecon_("1", &n_, lu_, &n_, &y1_norm, &rcond, work_, iwork_, &info, 1);
-    return info == 0 && rcond >= kSingularBasis;
+    dgecon_("1", &n_, lu_, &n_, &y1_norm, &rcond_, work_, iwork_, &info, 1);
+    return info == 0 && rcond_ >= kSingularBasis;
   }
+
+  /// The reciprocal 1-norm condition number of the last Y1 factorised (exact up to kSmallBasis,
+  /// dgecon's estimate above; 0 when Y1 is exactly singular).
+  double rcond() const { return rcond_; }
 
   /// M <- Y1^{-T} M for an n x n M; `scratch` keeps its storage between calls.
   bool solve_transposed(Eigen::MatrixXd& m, Eigen::MatrixXd& scratch) const {
@@ -182,6 +186,7 @@ class BasisFactor {
   int* pivots_;
   int* iwork_;
   double* work_;
+  double rcond_ = 0.0;
   Eigen::PartialPivLU<Eigen::MatrixXd> small_;
 };
 
@@ -442,6 +447,7 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
   const detail::SignFunctionSolution sign =
       detail::care_from_sign_function(a, alpha * g, q / alpha, options.max_sign_iterations, x);
   result.sign_iterations = sign.iterations;
+  result.basis_rcond = sign.basis_rcond;
   if (!sign.ok) {
     conclusive = sign.singular_basis && sign.basis_rcond <= kConclusivelySingularBasis;
     return no_stabilising_solution(
@@ -581,9 +587,12 @@ RiccatiResult care_by_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   const bool near_axis = closest <= options.boundary_tolerance * h_norm;
   Eigen::MatrixXd x(n, n), scratch;
   BasisFactor factor(n, y1_lu, pivots, iwork, work);
-  if (!solution_from_basis(vs, n, factor, x, scratch)) {
+  const bool basis_ok = solution_from_basis(vs, n, factor, x, scratch);
+  result.basis_rcond = factor.rcond();
+  if (!basis_ok) {
     return no_stabilising_solution(
-        "the stable invariant subspace has a singular upper block: no stabilising solution");
+        "the stable invariant subspace has a singular upper block: no stabilising solution",
+        result);
   }
   x *= alpha;
 
@@ -894,9 +903,12 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
   Eigen::MatrixXd x(n, n), lu(n, n), scratch;
   std::vector<int> pivots(static_cast<std::size_t>(2 * n));
   BasisFactor factor(n, lu.data(), pivots.data(), pivots.data() + n, work.data());
-  if (!solution_from_basis(vsr.data(), n, factor, x, scratch)) {
+  const bool basis_ok = solution_from_basis(vsr.data(), n, factor, x, scratch);
+  result.basis_rcond = factor.rcond();
+  if (!basis_ok) {
     return no_stabilising_solution(
-        "the stable deflating subspace has a singular upper block: no stabilising solution");
+        "the stable deflating subspace has a singular upper block: no stabilising solution",
+        result);
   }
   const Eigen::MatrixXd schur_solution = x;
   DareEvaluation e;

@@ -245,6 +245,51 @@ TEST(CareSign, DegenerateWeightsReduceToTheirClosedForms) {
   EXPECT_EQ(refused.status, RiccatiStatus::kNoStabilisingSolution) << refused.reason;
 }
 
+// The basis condition numbers of the rotated scalar CAREs, where both bases are known: the Schur
+// method's orthonormal basis of span [I; X~] has Y1 = (I + X~^2)^{-1/2} V (V orthogonal), so
+// kappa_2(Y1)^2 = (1 + max x~^2) / (1 + min x~^2); the sign function's least-squares basis
+// [S12; S22 + I] has, mode by mode (sign = H / r, r = sqrt(a^2 + g q)), the singular values
+// sqrt((g~ / r)^2 + (1 - a / r)^2). The reported 1-norm values lie within n of 1 / kappa_2.
+TEST(CareSign, BasisConditionNumbersMatchTheirClosedForms) {
+  std::mt19937 rng(29);
+  for (int n : {8, 24}) {
+    // g over four decades spreads x over about as many: the bases are ill-conditioned enough
+    // (kappa 50-5000) that the bounds discriminate.
+    std::uniform_real_distribution<double> a_dist(-3.0, 3.0), log_g(-3.0, 1.0), q_dist(0.5, 4.0);
+    Eigen::VectorXd a(n), g(n), q(n);
+    for (int i = 0; i < n; ++i)
+      a[i] = a_dist(rng), g[i] = std::pow(10.0, log_g(rng)), q[i] = q_dist(rng);
+    const Eigen::MatrixXd u = random_orthogonal(n, rng);
+    const Eigen::MatrixXd am = u * a.asDiagonal() * u.transpose();
+    Eigen::MatrixXd gm = u * g.asDiagonal() * u.transpose(),
+                    qm = u * q.asDiagonal() * u.transpose();
+    gm = (0.5 * (gm + gm.transpose())).eval();
+    qm = (0.5 * (qm + qm.transpose())).eval();
+    const double alpha = std::sqrt(qm.norm() / gm.norm());  // afc's scaling X = alpha X~
+    double schur_max = 0, schur_min = 1e300, sign_max = 0, sign_min = 1e300;
+    for (int i = 0; i < n; ++i) {
+      const double r = std::sqrt(a[i] * a[i] + g[i] * q[i]);
+      const double x_scaled = (a[i] + r) / g[i] / alpha;
+      schur_max = std::max(schur_max, 1 + x_scaled * x_scaled);
+      schur_min = std::min(schur_min, 1 + x_scaled * x_scaled);
+      const double singular = std::hypot(alpha * g[i] / r, 1 - a[i] / r);
+      sign_max = std::max(sign_max, singular);
+      sign_min = std::min(sign_min, singular);
+    }
+    const double schur_kappa = std::sqrt(schur_max / schur_min), sign_kappa = sign_max / sign_min;
+    const RiccatiResult schur =
+        solve_care_with_g(am, gm, qm, with_method(CareMethod::kHamiltonianSchur));
+    const RiccatiResult sign =
+        solve_care_with_g(am, gm, qm, with_method(CareMethod::kSignFunction));
+    ASSERT_TRUE(schur.ok() && sign.ok()) << schur.reason << sign.reason;
+    EXPECT_GT(std::min(schur_kappa, sign_kappa), 5.0 * n) << "the test needs spread bases";
+    EXPECT_GE(schur.basis_rcond, 1.0 / (n * schur_kappa)) << n;
+    EXPECT_LE(schur.basis_rcond, n / schur_kappa) << n;
+    EXPECT_GE(sign.basis_rcond, 1.0 / (n * sign_kappa)) << n;
+    EXPECT_LE(sign.basis_rcond, n / sign_kappa) << n;
+  }
+}
+
 // Up to n = 16 kAuto keeps the small-matrix Schur method; kSignFunction still applies there.
 TEST(CareSign, SmallOrdersStayWithTheSchurMethodUnlessAsked) {
   std::mt19937 rng(13);

@@ -206,6 +206,10 @@ TEST(Dare, DoublingAgreesWithTheGeneralisedSchurMethod) {
                         x_qz = solve_dare(a, b, q, rr, qz);
     ASSERT_TRUE(x_sda.ok()) << x_sda.reason;
     ASSERT_TRUE(x_qz.ok()) << x_qz.reason;
+    // Doubling forms no subspace basis; QZ reports its Y1's reciprocal condition number.
+    EXPECT_TRUE(std::isnan(x_sda.basis_rcond));
+    EXPECT_GT(x_qz.basis_rcond, 1e-14);
+    EXPECT_LE(x_qz.basis_rcond, 1.0);
     EXPECT_EQ(x_sda.method, RiccatiMethod::kDoubling);
     EXPECT_EQ(x_qz.method, RiccatiMethod::kGeneralisedSchur);
     EXPECT_GT(x_sda.doubling_steps, 0);

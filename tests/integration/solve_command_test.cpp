@@ -86,6 +86,8 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
   EXPECT_EQ(care["method"], care["newton_steps"].get<int>() > 0 ? "schur+newton" : "schur");
   EXPECT_FALSE(care.contains("doubling_steps"));
   EXPECT_FALSE(care.contains("sign_iterations"));
+  EXPECT_GT(care["basis_rcond"].get<double>(), 0.0);
+  EXPECT_LE(care["basis_rcond"].get<double>(), 1.0);
 
   // Above n = 16 the matrix sign function, with its Newton step: 17 decoupled integrators
   // x' = u with Q = R = 1, whose X is the identity (2 x 0 - x^2 + 1 = 0).
@@ -115,6 +117,7 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
       solve("dare", R"({"A": [[1]], "B": [[1]], "Q": [[1]], "R": [[1]]})").out);
   EXPECT_EQ(dare["method"], dare["newton_steps"].get<int>() > 0 ? "doubling+newton" : "doubling");
   EXPECT_GT(dare["doubling_steps"].get<int>(), 0);
+  EXPECT_FALSE(dare.contains("basis_rcond"));  // doubling forms no basis
   EXPECT_TRUE(dare["fallback"].is_null());
 
   // A = 3, B = R = 1, Q = -1: W_0 = I + G Q = 0, so doubling stops at its first step and QZ

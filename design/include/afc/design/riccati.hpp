@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "afc/design/lyapunov.hpp"
@@ -76,6 +77,14 @@ struct RiccatiResult {
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
   int doubling_steps = 0;   ///< DARE: doubling steps taken (also when it fell back to QZ)
   int sign_iterations = 0;  ///< CARE: sign-function steps taken (also when it fell back to Schur)
+  /// Reciprocal 1-norm condition number of the n x n system X is solved from (SB02MD's RCOND):
+  /// the upper block Y1 of the orthonormal basis [Y1; Y2] of the stable invariant (CARE Schur
+  /// method) or deflating (DARE QZ) subspace, X = Y2 Y1^{-1} (exact up to n = 16, LAPACK's
+  /// estimate above); for the CARE sign function, the triangular factor of its least-squares
+  /// basis [S12; S22 + I]. Values near 1e-14, where afc refuses the basis as singular, warn
+  /// that X is ill-determined. NaN for the DARE by doubling, which forms no basis; also set when
+  /// the solve failed at or after the basis.
+  double basis_rcond = std::numeric_limits<double>::quiet_NaN();
   /// The fallback taken on the way to a solution, empty if none: DARE (kAuto), why doubling was
   /// abandoned for QZ; CARE (kAuto), why the sign function was abandoned for the Schur method,
   /// and how many Newton steps needed a Lyapunov solve of their own because the correction from
