@@ -424,6 +424,24 @@ int main(int argc, char** argv) {
     care_case(name, (MatrixXd(2, 2) << 1, 0, 0, -1).finished(),
               (MatrixXd(2, 1) << eps, 1).finished(), MatrixXd::Identity(2, 2));
   }
+  // Nearly undetectable and unstabilisable at n = 40: a mode -1e-5 +- 2i that no input reaches
+  // and Q does not weight leaves Hamiltonian eigenvalues 1e-5 from the axis, where the sign
+  // function stalls and afc falls back to the Schur method (its worst case).
+  {
+    const int n = 40;
+    std::mt19937 damped_rng(40);  // its own stream: the problems after it stay as they were
+    MatrixXd a = random_matrix(n, n, damped_rng, 1.0 / std::sqrt(n));
+    a.topRows(2).setZero();
+    a.leftCols(2).setZero();
+    a(0, 0) = a(1, 1) = -1e-5;
+    a(0, 1) = 2.0;
+    a(1, 0) = -2.0;
+    MatrixXd b = random_matrix(n, 2, damped_rng);
+    b.topRows(2).setZero();
+    MatrixXd q = MatrixXd::Identity(n, n);
+    q(0, 0) = q(1, 1) = 0.0;
+    care_case("care lightly damped n=40", a, b, q);
+  }
   for (int n : {2, 10, 50}) {
     dare_case("dare random n=" + std::to_string(n), random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
               random_matrix(n, 2, rng), MatrixXd::Identity(n, n));

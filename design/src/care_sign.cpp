@@ -45,6 +45,10 @@ constexpr double kStopScalingStep = 1e-2;
 // Once the unscaled steps are below this, a step that does not halve the previous one means the
 // iteration has reached its rounding level: further steps would not improve the iterate.
 constexpr double kStagnationStep = 1e-4;
+// An unscaled step more than this factor larger than the one before counts as a rise, and this
+// many rises abandon the iteration (see the loop).
+constexpr double kRiseFactor = 1.5;
+constexpr int kAbandonAfterRises = 2;
 // The least-squares basis is treated as singular below this reciprocal condition number (the
 // Schur method's threshold for its basis).
 constexpr double kSingularBasis = 1e-14;
@@ -122,6 +126,7 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   std::vector<double> probe(static_cast<std::size_t>(m)), image(probe.size()), turned(probe.size());
   bool scaling = true;
   double previous_step = std::numeric_limits<double>::infinity();
+  int rises = 0;
   bool converged = false;
   for (int k = 0; k < max_iterations && !converged; ++k) {
     // The inverse by LU with partial pivoting of the whole W: the symmetric indefinite
@@ -195,6 +200,16 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
     }
     converged = step <= kConvergedStep ||
                 (!scaling && step <= kStagnationStep && step > 0.5 * previous_step);
+    // Unscaled Newton steps shrink monotonically (quadratically near the end) unless an
+    // eigenvalue lies close to the axis: such a pair wanders along it, and the step jumps up each
+    // time it passes near zero (every 3-4 steps for a pair 1e-5 from the axis, which needed 24
+    // steps in all). The second such rise abandons the iteration for the Schur method, instead
+    // of spending the remaining steps (a problem with damping 1e-7 cost 1.8 times SLICOT's
+    // time with all 25, measured).
+    if (!scaling && step > kRiseFactor * previous_step && ++rises >= kAbandonAfterRises) {
+      out.why_not = "the iteration stalls (Hamiltonian eigenvalues close to the axis)";
+      return out;
+    }
     if (step <= kStopScalingStep)
       scaling = false;
     previous_step = step;
