@@ -199,6 +199,31 @@ TEST(CareSign, EigenvaluesOnTheAxisFallBackToTheSchurMethod) {
   EXPECT_NE(sign.reason.find("matrix sign function"), std::string::npos) << sign.reason;
 }
 
+// A lightly damped mode (-1e-6 +- 2i) that no input reaches and Q does not weight: a stabilising
+// solution exists, but its Hamiltonian pair 1e-6 from the axis makes the sign iteration stall.
+// kAuto notices the stall well before the step limit and solves by the Schur method.
+TEST(CareSign, StallNearTheAxisHandsOverEarly) {
+  std::mt19937 rng(31);
+  const int n = 30;
+  Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+  a.topRows(2).setZero();
+  a.leftCols(2).setZero();
+  a(0, 0) = a(1, 1) = -1e-6;
+  a(0, 1) = 2.0;
+  a(1, 0) = -2.0;
+  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
+  b.topRows(2).setZero();
+  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
+  q(0, 0) = q(1, 1) = 0.0;
+  const RiccatiResult r = solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.method, RiccatiMethod::kHamiltonianSchur);
+  EXPECT_NE(r.fallback.find("stalls"), std::string::npos) << r.fallback;
+  EXPECT_LT(r.sign_iterations, RiccatiOptions{}.max_sign_iterations);
+  EXPECT_LT(r.relative_residual, 1e-15);
+  EXPECT_NEAR(r.closed_loop_abscissa, -1e-6, 1e-9);  // the untouched mode
+}
+
 // Too few sign steps allowed: kAuto falls back to the Schur method, says so in `fallback`, and
 // still returns the closed-form solution.
 TEST(CareSign, IterationLimitFallsBackToTheSchurMethod) {
