@@ -8,7 +8,8 @@
 #include <utility>
 #include <vector>
 
-// LAPACK (Fortran): LU factorisation and inverse, QR least squares.
+// BLAS matrix-vector products (the power method) and LAPACK (Fortran): LU factorisation and
+// inverse, QR least squares.
 extern "C" {
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy,
