@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "../random_matrices.hpp"
@@ -58,6 +59,27 @@ RotatedScalarCare rotated_scalar_care(int n, std::mt19937& rng, bool indefinite_
   for (Eigen::MatrixXd* m : {&c.g, &c.q, &c.x})
     *m = (0.5 * (*m + m->transpose())).eval();
   return c;
+}
+
+// A plant whose leading states form a mode that no input reaches and Q does not weight: those
+// rows and columns of `base` are replaced by `mode`, B (drawn here) has zero rows there and Q is
+// the identity elsewhere. The Hamiltonian then has the mode's eigenvalues and their mirror
+// images.
+struct HiddenModePlant {
+  Eigen::MatrixXd a, b, q;
+};
+
+HiddenModePlant with_hidden_mode(Eigen::MatrixXd base, const Eigen::MatrixXd& mode, int inputs,
+                                 std::mt19937& rng) {
+  const Eigen::Index n = base.rows(), k = mode.rows();
+  base.topRows(k).setZero();
+  base.leftCols(k).setZero();
+  base.topLeftCorner(k, k) = mode;
+  Eigen::MatrixXd b = test::random_matrix(n, inputs, rng);
+  b.topRows(k).setZero();
+  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
+  q.topLeftCorner(k, k).setZero();
+  return {std::move(base), std::move(b), std::move(q)};
 }
 
 TEST(CareSign, RotatedScalarEquationsMatchTheirClosedForm) {
@@ -151,14 +173,8 @@ TEST(CareSign, LowRankWeightsAreAsAccurateAsTheSchurMethod) {
 TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
   std::mt19937 rng(3);
   const int n = 20;
-  Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n));
-  a.row(0).setZero();
-  a.col(0).setZero();
-  a(0, 0) = 1.0;
-  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
-  b.row(0).setZero();
-  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
-  q(0, 0) = 0.0;
+  const auto [a, b, q] = with_hidden_mode(test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n)),
+                                          Eigen::MatrixXd::Constant(1, 1, 1.0), 2, rng);
   for (CareMethod method : {CareMethod::kAuto, CareMethod::kSignFunction}) {
     const RiccatiResult r =
         solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2), with_method(method));
@@ -179,15 +195,9 @@ TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
 TEST(CareSign, EigenvaluesOnTheAxisFallBackToTheSchurMethod) {
   std::mt19937 rng(5);
   const int n = 18;
-  Eigen::MatrixXd a = test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n));
-  a.topRows(2).setZero();
-  a.leftCols(2).setZero();
-  a(0, 1) = 2.0;
-  a(1, 0) = -2.0;
-  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
-  b.topRows(2).setZero();
-  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
-  q(0, 0) = q(1, 1) = 0.0;
+  const auto [a, b, q] =
+      with_hidden_mode(test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n)),
+                       (Eigen::MatrixXd(2, 2) << 0, 2, -2, 0).finished(), 2, rng);
   const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(2, 2);
   const RiccatiResult automatic = solve_care(a, b, q, r);
   EXPECT_EQ(automatic.status, RiccatiStatus::kNoStabilisingSolution);
@@ -205,16 +215,9 @@ TEST(CareSign, EigenvaluesOnTheAxisFallBackToTheSchurMethod) {
 TEST(CareSign, StallNearTheAxisHandsOverEarly) {
   std::mt19937 rng(31);
   const int n = 30;
-  Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
-  a.topRows(2).setZero();
-  a.leftCols(2).setZero();
-  a(0, 0) = a(1, 1) = -1e-6;
-  a(0, 1) = 2.0;
-  a(1, 0) = -2.0;
-  Eigen::MatrixXd b = test::random_matrix(n, 2, rng);
-  b.topRows(2).setZero();
-  Eigen::MatrixXd q = Eigen::MatrixXd::Identity(n, n);
-  q(0, 0) = q(1, 1) = 0.0;
+  const auto [a, b, q] =
+      with_hidden_mode(test::random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
+                       (Eigen::MatrixXd(2, 2) << -1e-6, 2, -2, -1e-6).finished(), 2, rng);
   const RiccatiResult r = solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2));
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.method, RiccatiMethod::kHamiltonianSchur);
