@@ -207,7 +207,8 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
     // steps in all). The second such rise abandons the iteration for the Schur method, instead
     // of spending the remaining steps (a problem with damping 1e-7 cost 1.8 times SLICOT's
     // time with all 25, measured).
-    if (!scaling && step > kRiseFactor * previous_step && ++rises >= kAbandonAfterRises) {
+    if (!converged && !scaling && step > kRiseFactor * previous_step &&
+        ++rises >= kAbandonAfterRises) {
       out.why_not = "the iteration stalls (Hamiltonian eigenvalues close to the axis)";
       return out;
     }
@@ -234,12 +235,13 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   rhs.bottomRows(n) = -w.topLeftCorner(n, n);
 
   std::vector<double> tau(static_cast<std::size_t>(n));
-  int qr_lwork = -1;
-  dgeqrf_(&m, &n, basis.data(), &m, tau.data(), &query, &qr_lwork, &info);
-  qr_lwork = static_cast<int>(query);
-  dormqr_("L", "T", &m, &n, &n, basis.data(), &m, tau.data(), rhs.data(), &m, &query, &qr_lwork,
+  // Workspace queries (lwork = -1) of both routines before either runs.
+  const int ask = -1;
+  double qr_query = 0.0, apply_query = 0.0;
+  dgeqrf_(&m, &n, basis.data(), &m, tau.data(), &qr_query, &ask, &info);
+  dormqr_("L", "T", &m, &n, &n, basis.data(), &m, tau.data(), rhs.data(), &m, &apply_query, &ask,
           &info, 1, 1);
-  qr_lwork = std::max({qr_lwork, static_cast<int>(query), 3 * n});
+  const int qr_lwork = std::max({static_cast<int>(qr_query), static_cast<int>(apply_query), 3 * n});
   if (static_cast<int>(work.size()) < qr_lwork)
     work.resize(static_cast<std::size_t>(qr_lwork));
   const int usable = static_cast<int>(work.size());

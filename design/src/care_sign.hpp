@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 namespace afc::design::detail {
@@ -21,8 +22,9 @@ struct SignFunctionSolution {
   bool ok = false;
   std::string why_not;  ///< when !ok: why the iteration or the solve was abandoned
   int iterations = 0;
-  /// Reciprocal 1-norm condition estimate of the least-squares basis (its triangular factor).
-  double basis_rcond = 0.0;
+  /// Reciprocal 1-norm condition estimate of the least-squares basis (its triangular factor);
+  /// NaN when the iteration failed before the basis was formed.
+  double basis_rcond = std::numeric_limits<double>::quiet_NaN();
   /// The iteration converged but the basis is singular to working precision: the stable
   /// invariant subspace has a singular upper block, so there is no stabilising solution (the
   /// basis [S12; S22 + I] is singular exactly when the block Y1 of [Y1; Y2] is).
@@ -34,11 +36,12 @@ struct SignFunctionSolution {
 
 /// X~ of A^T X~ + X~ A - X~ G X~ + Q = 0 (the caller's scaled G and Q) from sign(H),
 /// H = [A -G; -Q -A^T], computed by the Newton iteration on the symmetric W = J H
-/// (W <- (c W + J W^{-1} J / c) / 2, with determinantal scaling c until the steps are small):
+/// (W <- (c W + J W^{-1} J / c) / 2, with spectral and then determinantal scaling c until the
+/// steps are small):
 /// then (sign(H) + I) [I; X~] = 0 is solved for X~ in the least-squares sense (QR). X~ is
-/// symmetrised. Fails (ok false) when an iterate is singular, the iteration has not converged
-/// after `max_iterations` steps, or the basis is singular to working precision; X is then
-/// unspecified.
+/// symmetrised. Fails (ok false) when an iterate is singular, the iteration stalls or has not
+/// converged after `max_iterations` steps, or the basis is singular to working precision; X is
+/// then unspecified.
 SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                              const Eigen::MatrixXd& q, int max_iterations,
                                              Eigen::MatrixXd& x);

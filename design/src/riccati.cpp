@@ -468,12 +468,16 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
   forced.refinement_threshold = 0.0;
   forced.max_newton_steps = std::min(1, options.max_newton_steps);
   NewtonOutcome newton = refine_care(a, g, q, scale, forced, nullptr, x, rx, residual);
-  const NewtonOutcome more = refine_care(a, g, q, scale, options, nullptr, x, rx, residual);
-  newton.steps += more.steps;
-  newton.exact_steps += more.exact_steps;
-  newton.moved += more.moved;
-  if (std::isnan(newton.first_exact_abscissa))
-    newton.first_exact_abscissa = more.first_exact_abscissa;
+  // Only a kept step can be followed by more (a rejected one would be solved again, identically),
+  // and all steps together stay within max_newton_steps.
+  if (newton.steps > 0) {
+    RiccatiOptions rest = options;
+    rest.max_newton_steps = options.max_newton_steps - newton.steps;
+    const NewtonOutcome more = refine_care(a, g, q, scale, rest, nullptr, x, rx, residual);
+    newton.steps += more.steps;
+    newton.exact_steps += more.exact_steps;
+    newton.moved += more.moved;
+  }
   result.newton_steps = newton.steps;
   // The first exact step's Lyapunov solve has the closed-loop eigenvalues of the X it started
   // from; they still describe X when the steps moved it by less than kUnmovedSolution.
@@ -623,13 +627,15 @@ RiccatiResult care_by_schur(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
         near_axis ? "the Hamiltonian has eigenvalues on (or within " + std::to_string(closest) +
                         " of) the imaginary axis: no stabilising solution (is (A, B) "
                         "stabilisable and (Q, A) detectable?)"
-                  : "the computed solution does not stabilise A - G X");
+                  : "the computed solution does not stabilise A - G X",
+        result);
   }
   if (near_axis && residual > 1e-8) {
     return no_stabilising_solution(
         "the Hamiltonian has eigenvalues within " + std::to_string(closest) +
-        " of the imaginary axis and the solution's relative residual is " +
-        std::to_string(residual) + ": no reliable stabilising solution");
+            " of the imaginary axis and the solution's relative residual is " +
+            std::to_string(residual) + ": no reliable stabilising solution",
+        result);
   }
   if (near_axis) {
     char warning[160];
@@ -658,7 +664,7 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
     return by_sign;
   RiccatiResult by_schur = care_by_schur(a, g, q, options);
   by_schur.sign_iterations = by_sign.sign_iterations;
-  const std::string abandoned = by_sign.reason + "; solved by the Hamiltonian Schur method";
+  const std::string abandoned = by_sign.reason + "; handed to the Hamiltonian Schur method";
   by_schur.fallback = by_schur.fallback.empty() ? abandoned : abandoned + "; " + by_schur.fallback;
   return by_schur;
 }
@@ -924,7 +930,7 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
           std::max(result.closed_loop_abscissa, std::hypot(ar[i], ai[i]) / std::abs(beta[i]));
   }
   if (!(result.closed_loop_abscissa < 1.0)) {
-    return no_stabilising_solution("the computed solution does not stabilise A - B K");
+    return no_stabilising_solution("the computed solution does not stabilise A - B K", result);
   }
   return solved(std::move(result), std::move(x), residual);
 }

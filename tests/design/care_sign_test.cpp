@@ -84,7 +84,9 @@ HiddenModePlant with_hidden_mode(Eigen::MatrixXd base, const Eigen::MatrixXd& mo
 
 TEST(CareSign, RotatedScalarEquationsMatchTheirClosedForm) {
   std::mt19937 rng(41);
-  for (int n : {17, 24, 40, 70}) {
+  // 150: dormqr's blocked path (its workspace query once ran the routine on a one-element
+  // buffer, which only orders above about 139 overflowed).
+  for (int n : {17, 24, 40, 70, 150}) {
     for (bool indefinite : {false, true}) {
       const RotatedScalarCare c = rotated_scalar_care(n, rng, indefinite);
       for (CareMethod method : {CareMethod::kSignFunction, CareMethod::kAuto}) {
@@ -138,14 +140,13 @@ TEST(CareSign, AgreesWithTheSchurMethodOnRandomPlants) {
   }
 }
 
-// A 20-state plant whose first mode (eigenvalue +1) no input reaches and Q does not weight: the
-// Hamiltonian's stable eigenvector for it is [0; e1], so the stable subspace has a singular
-// upper block and no stabilising solution exists.
 // Random plants (A with entries N(0, 1/n), one or two inputs) and a rank-2 Q = C^T C: X is
 // ill-conditioned, and the unrefined sign-function solution had residuals up to 170 times the
-// Schur method's. With its Newton step it must be within 10 times on every problem. On some of
-// these the sign function's solution does not stabilise A - G X; kAuto then uses the Schur
-// method, so the default agrees with the Schur method on every problem.
+// Schur method's. The default (kAuto) must agree with the Schur method on which problems have a
+// solution, and its residual must be within 10 times the Schur method's on each; at least 8 of
+// the solvable ones must go by the sign function (on the others it falls back, because its
+// solution did not stabilise A - G X, and the comparison is then of the Schur method with
+// itself).
 TEST(CareSign, LowRankWeightsAreAsAccurateAsTheSchurMethod) {
   std::mt19937 rng(99);
   int compared = 0;
@@ -170,6 +171,9 @@ TEST(CareSign, LowRankWeightsAreAsAccurateAsTheSchurMethod) {
   EXPECT_GE(compared, 8);
 }
 
+// A 20-state plant whose first mode (eigenvalue +1) no input reaches and Q does not weight: the
+// Hamiltonian's stable eigenvector for it is [0; e1], so the stable subspace has a singular
+// upper block and no stabilising solution exists.
 TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
   std::mt19937 rng(3);
   const int n = 20;

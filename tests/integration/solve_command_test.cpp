@@ -89,8 +89,9 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
   EXPECT_GT(care["basis_rcond"].get<double>(), 0.0);
   EXPECT_LE(care["basis_rcond"].get<double>(), 1.0);
 
-  // Above n = 16 the matrix sign function, with its Newton step: 17 decoupled integrators
-  // x' = u with Q = R = 1, whose X is the identity (2 x 0 - x^2 + 1 = 0).
+  // Above n = 16 the matrix sign function (its Newton step is kept only if it lowers the
+  // residual): 17 decoupled integrators x' = u with Q = R = 1, whose X is the identity
+  // (2 x 0 - x^2 + 1 = 0).
   std::string a = "[", identity = "[";
   for (int i = 0; i < 17; ++i) {
     std::string zero_row = "[", unit_row = "[";
@@ -109,7 +110,9 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
   const nlohmann::json sign = nlohmann::json::parse(large.out);
   EXPECT_EQ(sign["method"], sign["newton_steps"].get<int>() > 0 ? "sign+newton" : "sign");
   EXPECT_GT(sign["sign_iterations"].get<int>(), 0);
-  EXPECT_NEAR(sign["X"][16][16].get<double>(), 1.0, 1e-14);
+  for (int i = 0; i < 17; ++i)
+    for (int j = 0; j < 17; ++j)
+      EXPECT_NEAR(sign["X"][i][j].get<double>(), i == j ? 1.0 : 0.0, 1e-14) << i << "," << j;
   EXPECT_NEAR(sign["closed_loop_abscissa"].get<double>(), -1.0, 1e-12);
 
   // x^2 - x - 1 = 0 by doubling (A = B = Q = R = 1).

@@ -29,7 +29,9 @@ enum class DareMethod {
 enum class CareMethod {
   /// Hamiltonian Schur method up to n = 16 (the small-matrix routines, cheaper there than any
   /// iteration); above, the matrix sign function, and the Schur method when the sign function
-  /// is abandoned (no convergence, a singular basis, or a solution that fails the checks).
+  /// is abandoned (no convergence, a stall, a singular iterate, a basis nearly singular, or a
+  /// solution that fails the checks). A basis singular to working precision (reciprocal
+  /// condition <= 10 ulp) is refused as no stabilising solution without the Schur method.
   kAuto,
   kHamiltonianSchur,  ///< Laub's Schur method only
   kSignFunction,      ///< the matrix sign function only (fails rather than fall back)
@@ -96,13 +98,15 @@ struct RiccatiResult {
 /// CARE with G = B R^{-1} B^T, after scaling X = alpha X~ so that alpha G and Q / alpha have equal
 /// norms. Up to n = 16 (and with CareMethod::kHamiltonianSchur) Laub's Schur method on the
 /// Hamiltonian H = [A -G; -Q -A^T] (ordered real Schur form, stable eigenvalues first); above, by
-/// default, the matrix sign function of H (Newton iteration on the symmetric J H with
-/// determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
+/// default, the matrix sign function of H (Newton iteration on the symmetric J H with spectral,
+/// then determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
 /// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
-/// 1e-13; otherwise the Schur method runs and `fallback` says why. Either is followed by
-/// Newton-Kleinman refinement with exact line search while the residual is above
-/// `refinement_threshold`; the sign function's solution always by at least one exact step (it is
-/// not backward stable; the step brings its residual to the Schur method's level).
+/// 1e-13; otherwise the Schur method runs and `fallback` says why (a basis singular to working
+/// precision is refused directly, see CareMethod::kAuto). Either is followed by Newton-Kleinman
+/// refinement with exact line search while the residual is above `refinement_threshold`; the
+/// sign function's solution is always offered one exact step, kept if it lowers the residual (it
+/// is not backward stable; the step brings its residual to the Schur method's level), within
+/// `max_newton_steps` in all.
 RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});
