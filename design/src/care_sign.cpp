@@ -225,7 +225,6 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   // S = sign(H) = -J W = [-W21 -W22; W11 W12], and (S + I) [I; X] = 0 reads
   // [S12; S22 + I] X = -[S11 + I; S21], i.e. [-W22; W12 + I] X = [W21 - I; -W11].
   w.triangularView<Eigen::StrictlyUpper>() = w.transpose();
-  out.sign_norm = w.norm() / std::sqrt(static_cast<double>(m));
   Eigen::MatrixXd basis(m, n), rhs(m, n);
   basis.topRows(n) = -w.bottomRightCorner(n, n);
   basis.bottomRows(n) = w.topRightCorner(n, n);

@@ -29,9 +29,6 @@ struct SignFunctionSolution {
   /// invariant subspace has a singular upper block, so there is no stabilising solution (the
   /// basis [S12; S22 + I] is singular exactly when the block Y1 of [Y1; Y2] is).
   bool singular_basis = false;
-  /// ||sign(H)||_F / sqrt(2n): 1 when H is normal; its square bounds the condition number of
-  /// sign(H), to which the iteration's rounding errors are amplified.
-  double sign_norm = 0.0;
 };
 
 /// X~ of A^T X~ + X~ A - X~ G X~ + Q = 0 (the caller's scaled G and Q) from sign(H),
