@@ -8,18 +8,19 @@
 #include <utility>
 #include <vector>
 
-// BLAS matrix-vector products (the power method) and LAPACK (Fortran): LU factorisation and
-// inverse, QR least squares.
+// BLAS matrix-vector products (the power method) and LAPACK (Fortran): symmetric indefinite
+// (Bunch-Kaufman) factorisation and inverse, QR least squares.
 extern "C" {
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy,
             std::size_t);
-void dgemv_(const char* trans, const int* m, const int* n, const double* alpha, const double* a,
-            const int* lda, const double* x, const int* incx, const double* beta, double* y,
-            const int* incy, std::size_t);
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
 void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
              const int* lwork, int* info);
+void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work,
+             const int* lwork, int* info, std::size_t);
+void dsytri_(const char* uplo, const int* n, double* a, const int* lda, const int* ipiv,
+             double* work, int* info, std::size_t);
 void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau, double* work,
              const int* lwork, int* info);
 void dormqr_(const char* side, const char* trans, const int* m, const int* n, const int* k,
@@ -68,13 +69,6 @@ void symmetric_lower_product(int m, const double* w, const double* v, double* u)
   dsymv_("L", &m, &one, w, &m, v, &inc, &zero, u, &inc, 1);
 }
 
-// u = F v for a general F (BLAS dgemv).
-void general_product(int m, const double* f, const double* v, double* u) {
-  const double one = 1.0, zero = 0.0;
-  const int inc = 1;
-  dgemv_("N", &m, &m, &one, f, &m, v, &inc, &zero, u, &inc, 1);
-}
-
 // log rho(M) by the power method from a fixed start: the mean log growth of the normalised
 // iterate over the last two thirds of kPowerSteps steps. Rough (a complex dominant pair makes the
 // growth oscillate), which is all a scale factor needs. apply(v, u) sets u = M v; `v` and `u`
@@ -104,11 +98,69 @@ double log_spectral_radius(int m, double* v, double* u, const Apply& apply) {
   return log_growth / counted;
 }
 
+// The inverse of a symmetric m x m matrix of which the lower triangle is given, with log |det|,
+// by either factorisation (SignInverse); the workspace is kept between calls.
+class SymmetricInverse {
+ public:
+  SymmetricInverse(int m, SignInverse kind)
+      : m_(m), kind_(kind), pivots_(static_cast<std::size_t>(m)) {
+    int info = 0, ask = -1;
+    double query = 0.0;
+    Eigen::MatrixXd probe(1, 1);
+    if (kind_ == SignInverse::kBunchKaufman)
+      dsytrf_("L", &m_, probe.data(), &m_, pivots_.data(), &query, &ask, &info, 1);
+    else
+      dgetri_(&m_, probe.data(), &m_, pivots_.data(), &query, &ask, &info);
+    lwork_ = std::max(m_, static_cast<int>(query));  // dsytri needs m
+    work_.resize(static_cast<std::size_t>(lwork_));
+  }
+
+  /// F's lower triangle (all of it for LU) = W^{-1} for the W whose lower triangle `w` holds;
+  /// false when W is singular.
+  bool invert(const Eigen::MatrixXd& w, Eigen::MatrixXd& f, double& log_abs_det) {
+    int info = 0;
+    f.triangularView<Eigen::Lower>() = w;
+    log_abs_det = 0.0;
+    if (kind_ == SignInverse::kLu) {
+      f.triangularView<Eigen::StrictlyUpper>() = f.transpose();
+      dgetrf_(&m_, &m_, f.data(), &m_, pivots_.data(), &info);
+      if (info != 0)
+        return false;
+      for (int i = 0; i < m_; ++i)
+        log_abs_det += std::log(std::abs(f(i, i)));
+      dgetri_(&m_, f.data(), &m_, pivots_.data(), work_.data(), &lwork_, &info);
+      return info == 0;
+    }
+    dsytrf_("L", &m_, f.data(), &m_, pivots_.data(), work_.data(), &lwork_, &info, 1);
+    if (info != 0)
+      return false;
+    // det W = det D, D block diagonal with 1 x 1 blocks and 2 x 2 ones (where the pivot indices
+    // are negative).
+    for (int i = 0; i < m_; ++i) {
+      if (pivots_[static_cast<std::size_t>(i)] > 0) {
+        log_abs_det += std::log(std::abs(f(i, i)));
+      } else {
+        log_abs_det += std::log(std::abs(f(i, i) * f(i + 1, i + 1) - f(i + 1, i) * f(i + 1, i)));
+        ++i;
+      }
+    }
+    dsytri_("L", &m_, f.data(), &m_, pivots_.data(), work_.data(), &info, 1);
+    return info == 0;
+  }
+
+ private:
+  int m_;
+  SignInverse kind_;
+  std::vector<int> pivots_;
+  int lwork_ = 0;
+  std::vector<double> work_;
+};
+
 }  // namespace
 
 SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                              const Eigen::MatrixXd& q, int max_iterations,
-                                             Eigen::MatrixXd& x) {
+                                             SignInverse inverse_kind, Eigen::MatrixXd& x) {
   SignFunctionSolution out;
   const int n = static_cast<int>(a.rows()), m = 2 * n;
   // W = J H = [-Q -A^T; -A G] is symmetric, and so is every iterate: only its lower triangle is
@@ -117,12 +169,7 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   w.topLeftCorner(n, n) = -q;
   w.bottomLeftCorner(n, n) = -a;
   w.bottomRightCorner(n, n) = g;
-  std::vector<int> pivots(static_cast<std::size_t>(m));
-  int info = 0, lwork = -1;
-  double query = 0.0;
-  dgetri_(&m, f.data(), &m, pivots.data(), &query, &lwork, &info);
-  lwork = std::max(m, static_cast<int>(query));
-  std::vector<double> work(static_cast<std::size_t>(lwork));
+  SymmetricInverse inverse(m, inverse_kind);
 
   std::vector<double> probe(static_cast<std::size_t>(m)), image(probe.size()), turned(probe.size());
   bool scaling = true;
@@ -130,29 +177,20 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   int rises = 0;
   bool converged = false;
   for (int k = 0; k < max_iterations && !converged; ++k) {
-    // The inverse by LU with partial pivoting of the whole W: the symmetric indefinite
-    // factorisations (Bunch-Kaufman, rook) cost 0.55-0.7 of it but left residuals up to 80 times
-    // larger on the random benchmark CAREs (n = 20, 50), through their less accurate inverses.
-    f.triangularView<Eigen::Lower>() = w;
-    f.triangularView<Eigen::StrictlyUpper>() = f.transpose();
-    dgetrf_(&m, &m, f.data(), &m, pivots.data(), &info);
-    if (info > 0) {
-      out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
-      return out;
-    }
     // Z <- (c Z + (c Z)^{-1}) / 2, scaled until the steps are small: first by the spectral
     // radii (below), then by the determinant, c = |det Z|^{-1/2n} (Byers; det Z = det W, as
     // det J = 1).
     double log_det = 0.0;
-    for (int i = 0; i < m; ++i)
-      log_det += std::log(std::abs(f(i, i)));
+    if (!inverse.invert(w, f, log_det)) {
+      out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
+      return out;
+    }
     double c = scaling ? std::exp(-log_det / m) : 1.0;
-    dgetri_(&m, f.data(), &m, pivots.data(), work.data(), &lwork, &info);
     if (scaling && k < kSpectralScalingSteps) {
       // Spectral scaling c = (rho(Z^{-1}) / rho(Z))^{1/2} (Kenney & Laub), which maps the
       // extreme eigenvalue magnitudes symmetrically about 1; the determinant is the geometric
       // mean of all of them, which the bulk dominates when the spectrum is spread. Z v =
-      // -J (W v) and Z^{-1} v = W^{-1} (J v).
+      // -J (W v) and Z^{-1} v = W^{-1} (J v), both W and W^{-1} symmetric (lower triangles).
       const double log_rho =
           log_spectral_radius(m, probe.data(), image.data(), [&](const double* v, double* u) {
             symmetric_lower_product(m, w.data(), v, u);
@@ -163,18 +201,17 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
           log_spectral_radius(m, probe.data(), image.data(), [&](const double* v, double* u) {
             for (int i = 0; i < n; ++i)
               turned[i] = v[n + i], turned[n + i] = -v[i];
-            general_product(m, f.data(), turned.data(), u);
+            symmetric_lower_product(m, f.data(), turned.data(), u);
           });
       c = std::exp(0.5 * (log_rho_inverse - log_rho));
     }
-    if (info > 0 || !(c > 0.0) || !std::isfinite(c)) {
+    if (!(c > 0.0) || !std::isfinite(c)) {
       out.why_not = "an iterate is singular (a Hamiltonian eigenvalue on or near the axis)";
       return out;
     }
     // W <- (c W + J W^{-1} J / c) / 2, where J F J = [-F22 F21; F12 -F11] for F = W^{-1}: the
-    // lower triangle of each block, with F12 = F21^T read from the lower triangle of F (the
-    // computed inverse is symmetric only to rounding; reading one triangle keeps W symmetric
-    // and so the iterate Hamiltonian).
+    // lower triangle of each block, with F12 = F21^T read from the lower triangle of F (all
+    // that dsytri computes; keeping W exactly symmetric keeps the iterate Hamiltonian).
     const double half_c = 0.5 * c, half_inverse = 0.5 / c;
     double step_squared = 0.0, norm_squared = 0.0;
     for (int j = 0; j < m; ++j) {
@@ -234,16 +271,15 @@ SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eig
   rhs.bottomRows(n) = -w.topLeftCorner(n, n);
 
   std::vector<double> tau(static_cast<std::size_t>(n));
+  int info = 0;
   // Workspace queries (lwork = -1) of both routines before either runs.
   const int ask = -1;
   double qr_query = 0.0, apply_query = 0.0;
   dgeqrf_(&m, &n, basis.data(), &m, tau.data(), &qr_query, &ask, &info);
   dormqr_("L", "T", &m, &n, &n, basis.data(), &m, tau.data(), rhs.data(), &m, &apply_query, &ask,
           &info, 1, 1);
-  const int qr_lwork = std::max({static_cast<int>(qr_query), static_cast<int>(apply_query), 3 * n});
-  if (static_cast<int>(work.size()) < qr_lwork)
-    work.resize(static_cast<std::size_t>(qr_lwork));
-  const int usable = static_cast<int>(work.size());
+  const int usable = std::max({static_cast<int>(qr_query), static_cast<int>(apply_query), 3 * n});
+  std::vector<double> work(static_cast<std::size_t>(usable));
   dgeqrf_(&m, &n, basis.data(), &m, tau.data(), work.data(), &usable, &info);
   std::vector<int> iwork(static_cast<std::size_t>(n));
   dtrcon_("1", "U", "N", &n, basis.data(), &m, &out.basis_rcond, work.data(), iwork.data(), &info,

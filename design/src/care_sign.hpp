@@ -4,12 +4,12 @@
 //
 // Why: the Schur method spends almost all of its time in the QR iteration of the 2n x 2n
 // Hamiltonian (dgees), work that runs at the speed of level-1/2 kernels. The sign iteration needs
-// one 2n x 2n inverse per step (LU, blocked level-3 work), 6-14 steps on the benchmark problems,
-// and the stable invariant subspace then follows from one least-squares solve. Measured against
-// SLICOT's SB02MD (dgees on the same Hamiltonian) it takes 0.2-0.6 of its time at n = 20-100. It is
-// not backward stable as the Schur form is, which is why the caller always checks the solution
-// (residual, Newton refinement, closed-loop eigenvalues) and falls back to the Schur method when
-// any check fails or the iteration does not converge.
+// one 2n x 2n symmetric inverse per step (Bunch-Kaufman, blocked level-3 work), 5-14 steps on
+// the benchmark problems, and the stable invariant subspace then follows from one least-squares
+// solve. Measured against SLICOT's SB02MD (dgees on the same Hamiltonian) it takes 0.25-0.75 of
+// its time at n = 20-100. It is not backward stable as the Schur form is, which is why the caller
+// always checks the solution (residual, Newton refinement, closed-loop eigenvalues) and falls
+// back to the Schur method when any check fails or the iteration does not converge.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +17,12 @@
 #include <string>
 
 namespace afc::design::detail {
+
+/// How the sign iteration inverts its symmetric iterates.
+enum class SignInverse {
+  kBunchKaufman,  ///< dsytrf / dsytri: 0.57 of LU's time at order 200, less accurate
+  kLu,            ///< dgetrf / dgetri on the full matrix
+};
 
 struct SignFunctionSolution {
   bool ok = false;
@@ -41,6 +47,6 @@ struct SignFunctionSolution {
 /// then unspecified.
 SignFunctionSolution care_from_sign_function(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                              const Eigen::MatrixXd& q, int max_iterations,
-                                             Eigen::MatrixXd& x);
+                                             SignInverse inverse, Eigen::MatrixXd& x);
 
 }  // namespace afc::design::detail

@@ -420,8 +420,13 @@ double scaled_hamiltonian_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
 }
 
 // Relative residual the sign-function solution must reach (after its Newton steps) to be
-// accepted; above it the Schur method is used. The Newton steps usually end near 1e-16.
-constexpr double kSignAcceptedResidual = 1e-13;
+// accepted: half the unit roundoff, the level a backward stable method reaches; above it the
+// Schur method is used. After the forced Newton step the well-conditioned problems end at
+// 1e-19-1e-17 (every sign-function row of the benchmark). Ill-conditioned ones can end near
+// 2e-16 (a rank-2 Q, X of norm 1e11: the Newton steps stall on their ill-conditioned Lyapunov
+// equations), where the Schur method reaches 7e-18: the error the sign iteration's
+// Bunch-Kaufman inverses left is then more than the steps can remove.
+constexpr double kSignAcceptedResidual = 0.5 * std::numeric_limits<double>::epsilon();
 
 // A least-squares basis with a reciprocal condition number at most this (10 ulp) is singular to
 // working precision: no method could tell it from a singular one, and the Schur method's own
@@ -444,9 +449,19 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
   const CareScale scale{q.norm(), a.norm(), g.norm()};
   const double alpha = care_scaling(scale.g_norm, scale.q_norm);
   Eigen::MatrixXd x;
-  const detail::SignFunctionSolution sign =
-      detail::care_from_sign_function(a, alpha * g, q / alpha, options.max_sign_iterations, x);
+  detail::SignFunctionSolution sign = detail::care_from_sign_function(
+      a, alpha * g, q / alpha, options.max_sign_iterations, detail::SignInverse::kBunchKaufman, x);
   result.sign_iterations = sign.iterations;
+  if (!sign.ok && sign.singular_basis && sign.basis_rcond <= kConclusivelySingularBasis) {
+    // A refusal stands only if the iteration with LU inverses confirms it. In this range the
+    // basis condition numbers of numerically unstabilisable problems scatter over decades with
+    // the rounding of the iteration: on 150 random CAREs, one with a stabilising solution (which
+    // the Schur method and SLICOT find, Y1 rcond 2.2e-14) had 1.2e-15 with Bunch-Kaufman and
+    // 9.2e-15 with LU inverses; no problem refused by the LU iteration was solvable.
+    sign = detail::care_from_sign_function(a, alpha * g, q / alpha, options.max_sign_iterations,
+                                           detail::SignInverse::kLu, x);
+    result.sign_iterations += sign.iterations;
+  }
   result.basis_rcond = sign.basis_rcond;
   if (!sign.ok) {
     conclusive = sign.singular_basis && sign.basis_rcond <= kConclusivelySingularBasis;

@@ -229,6 +229,16 @@ TEST(CareSign, StallNearTheAxisHandsOverEarly) {
   EXPECT_LT(r.sign_iterations, RiccatiOptions{}.max_sign_iterations);
   EXPECT_LT(r.relative_residual, 1e-15);
   EXPECT_NEAR(r.closed_loop_abscissa, -1e-6, 1e-9);  // the untouched mode
+  // X is zero on the hidden mode and, on the other states, the solution of the CARE without it;
+  // the pair 1e-6 from the axis determines X only to about 1e-9.
+  const int k = n - 2;
+  const RiccatiResult reduced =
+      solve_care(a.bottomRightCorner(k, k), b.bottomRows(k), q.bottomRightCorner(k, k),
+                 Eigen::MatrixXd::Identity(2, 2));
+  ASSERT_TRUE(reduced.ok()) << reduced.reason;
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(n, n);
+  expected.bottomRightCorner(k, k) = reduced.x;
+  EXPECT_LT((r.x - expected).norm() / expected.norm(), 1e-8);
 }
 
 // Too few sign steps allowed: kAuto falls back to the Schur method, says so in `fallback`, and
