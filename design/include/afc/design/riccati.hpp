@@ -31,7 +31,8 @@ enum class CareMethod {
   /// iteration); above, the matrix sign function, and the Schur method when the sign function
   /// is abandoned (no convergence, a stall, a singular iterate, a basis nearly singular, or a
   /// solution that fails the checks). A basis singular to working precision (reciprocal
-  /// condition <= 10 ulp) is refused as no stabilising solution without the Schur method.
+  /// condition <= 10 ulp, also in a second iteration with LU instead of Bunch-Kaufman inverses)
+  /// is refused as no stabilising solution without the Schur method.
   kAuto,
   kHamiltonianSchur,  ///< Laub's Schur method only
   kSignFunction,      ///< the matrix sign function only (fails rather than fall back)
@@ -52,7 +53,7 @@ struct RiccatiOptions {
   DareMethod dare_method = DareMethod::kAuto;
   CareMethod care_method = CareMethod::kAuto;
   /// CARE sign function: at most this many Newton steps of the sign iteration (the problems of
-  /// the benchmark suite need 6-14; slow convergence means eigenvalues close to the axis, which
+  /// the benchmark suite need 5-14; slow convergence means eigenvalues close to the axis, which
   /// the Schur method handles and reports).
   int max_sign_iterations = 25;
   /// DARE doubling: at most this many doubling steps (each squares the closed-loop contraction;
@@ -78,7 +79,9 @@ struct RiccatiResult {
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
   int doubling_steps = 0;   ///< DARE: doubling steps taken (also when it fell back to QZ)
-  int sign_iterations = 0;  ///< CARE: sign-function steps taken (also when it fell back to Schur)
+  /// CARE: sign-function steps taken (also when it fell back to Schur; both iterations' when a
+  /// singular basis was checked with LU inverses).
+  int sign_iterations = 0;
   /// Reciprocal 1-norm condition number of the n x n system X is solved from (SB02MD's RCOND):
   /// the upper block Y1 of the orthonormal basis [Y1; Y2] of the stable invariant (CARE Schur
   /// method) or deflating (DARE QZ) subspace, X = Y2 Y1^{-1} (exact up to n = 16, LAPACK's
@@ -101,7 +104,7 @@ struct RiccatiResult {
 /// default, the matrix sign function of H (Newton iteration on the symmetric J H with spectral,
 /// then determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
 /// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
-/// 1e-13; otherwise the Schur method runs and `fallback` says why (a basis singular to working
+/// half the unit roundoff (1.1e-16); otherwise the Schur method runs and `fallback` says why (a basis singular to working
 /// precision is refused directly, see CareMethod::kAuto). Either is followed by Newton-Kleinman
 /// refinement with exact line search while the residual is above `refinement_threshold`; the
 /// sign function's solution is always offered one exact step, kept if it lowers the residual (it
