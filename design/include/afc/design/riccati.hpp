@@ -78,7 +78,7 @@ struct RiccatiResult {
   double closed_loop_abscissa = 0.0;
   int newton_steps = 0;
   RiccatiMethod method = RiccatiMethod::kHamiltonianSchur;
-  int doubling_steps = 0;   ///< DARE: doubling steps taken (also when it fell back to QZ)
+  int doubling_steps = 0;  ///< DARE: doubling steps taken (also when it fell back to QZ)
   /// CARE: sign-function steps taken (also when it fell back to Schur; both iterations' when a
   /// singular basis was checked with LU inverses).
   int sign_iterations = 0;
@@ -104,12 +104,12 @@ struct RiccatiResult {
 /// default, the matrix sign function of H (Newton iteration on the symmetric J H with spectral,
 /// then determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
 /// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
-/// half the unit roundoff (1.1e-16); otherwise the Schur method runs and `fallback` says why (a basis singular to working
-/// precision is refused directly, see CareMethod::kAuto). Either is followed by Newton-Kleinman
-/// refinement with exact line search while the residual is above `refinement_threshold`; the
-/// sign function's solution is always offered one exact step, kept if it lowers the residual (it
-/// is not backward stable; the step brings its residual to the Schur method's level), within
-/// `max_newton_steps` in all.
+/// half the unit roundoff (1.1e-16); otherwise the Schur method runs and `fallback` says why (a
+/// basis singular to working precision is refused directly, see CareMethod::kAuto). Either is
+/// followed by Newton-Kleinman refinement with exact line search while the residual is above
+/// `refinement_threshold`; the sign function's solution is always offered one exact step, kept if
+/// it lowers the residual (it is not backward stable; the step brings its residual to the Schur
+/// method's level), within `max_newton_steps` in all.
 RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                          const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                          const RiccatiOptions& options = {});
