@@ -1,5 +1,7 @@
 // The CARE by the matrix sign function (CareMethod::kSignFunction, and kAuto above n = 16):
 // closed forms, agreement with the Schur method, and the refusals and fallbacks.
+#include "care_sign.hpp"  // design/src: the iteration itself, with either inverse
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -191,6 +193,49 @@ TEST(CareSign, UncontrollableUnstableModeIsRefusedWithoutTheSchurMethod) {
   const RiccatiResult schur = solve_care(a, b, q, Eigen::MatrixXd::Identity(2, 2),
                                          with_method(CareMethod::kHamiltonianSchur));
   EXPECT_EQ(schur.status, RiccatiStatus::kNoStabilisingSolution) << schur.reason;
+}
+
+// The refusal above is confirmed by a second sign iteration with LU inverses before it stands
+// (Bunch-Kaufman's basis condition numbers scatter in that range): the steps reported are those
+// of both iterations, run here directly on the same scaled equation.
+TEST(CareSign, SingularBasisRefusalIsConfirmedWithLuInverses) {
+  std::mt19937 rng(3);
+  const int n = 20;
+  const auto [a, b, q] = with_hidden_mode(test::random_hurwitz(n, rng, 0.5, 1.0 / std::sqrt(n)),
+                                          Eigen::MatrixXd::Constant(1, 1, 1.0), 2, rng);
+  const Eigen::MatrixXd g = b * b.transpose();
+  const RiccatiResult r = solve_care_with_g(a, g, q);
+  ASSERT_EQ(r.status, RiccatiStatus::kNoStabilisingSolution);
+  const double alpha = std::sqrt(q.norm() / g.norm());  // afc's scaling X = alpha X~
+  Eigen::MatrixXd x;
+  const detail::SignFunctionSolution bunch_kaufman = detail::care_from_sign_function(
+      a, alpha * g, q / alpha, 25, detail::SignInverse::kBunchKaufman, x);
+  const detail::SignFunctionSolution lu =
+      detail::care_from_sign_function(a, alpha * g, q / alpha, 25, detail::SignInverse::kLu, x);
+  ASSERT_TRUE(bunch_kaufman.singular_basis && lu.singular_basis);
+  EXPECT_EQ(r.sign_iterations, bunch_kaufman.iterations + lu.iterations);
+  EXPECT_EQ(r.basis_rcond, lu.basis_rcond);
+}
+
+// Both inverses of the sign iteration give the closed-form solution (before any Newton step),
+// definite and indefinite G, at orders where LAPACK blocks its factorisations (n = 40, 70).
+TEST(CareSign, BothInversesReachTheClosedForm) {
+  std::mt19937 rng(37);
+  for (int n : {18, 40, 70}) {
+    for (bool indefinite : {false, true}) {
+      const RotatedScalarCare c = rotated_scalar_care(n, rng, indefinite);
+      for (detail::SignInverse kind :
+           {detail::SignInverse::kBunchKaufman, detail::SignInverse::kLu}) {
+        Eigen::MatrixXd x;
+        const detail::SignFunctionSolution s =
+            detail::care_from_sign_function(c.a, c.g, c.q, 25, kind, x);
+        ASSERT_TRUE(s.ok) << s.why_not;
+        EXPECT_LT((x - c.x).norm() / c.x.norm(), 1e-11)
+            << "n " << n << (kind == detail::SignInverse::kLu ? " LU" : " Bunch-Kaufman");
+        EXPECT_LE(s.iterations, 12);
+      }
+    }
+  }
 }
 
 // An undamped, uncontrollable and unweighted oscillator (eigenvalues +-2i) puts Hamiltonian
