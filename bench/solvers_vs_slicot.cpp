@@ -188,6 +188,15 @@ void lyapunov_case(const std::string& name, bool discrete, const MatrixXd& a, co
          t_afc, t_sl);
 }
 
+// The stabilising solution is asked for: say so when SLICOT's X leaves A - G X unstable (its
+// residual may still be small; the row then compares times to a wrong answer).
+void report_unstabilised(const MatrixXd& a, const MatrixXd& g, const MatrixXd& x) {
+  const double abscissa =
+      Eigen::EigenSolver<MatrixXd>(a - g * x, false).eigenvalues().real().maxCoeff();
+  if (!(abscissa < 0.0))
+    std::printf("    SLICOT's X does not stabilise A - G X (max Re lambda = %.3g)\n", abscissa);
+}
+
 void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
   if (!wanted(name))
     return;
@@ -201,6 +210,8 @@ void care_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, co
                        [&] { sl_ok = slicot_riccati(false, a, g, q, theirs); });
   record(name, ours.ok(), ours.ok() ? afc::design::care_residual(a, g, q, ours.x) : 0.0, sl_ok,
          sl_ok ? afc::design::care_residual(a, g, q, theirs) : 0.0, t_afc, t_sl);
+  if (sl_ok)
+    report_unstabilised(a, g, theirs);
 }
 
 void dare_case(const std::string& name, const MatrixXd& a, const MatrixXd& b, const MatrixXd& q) {
@@ -319,12 +330,8 @@ void carex_case(int group, int index) {
          sl_ok, sl_ok ? afc::design::care_residual(e.a, e.g, e.q, theirs) : 0.0, t_afc, t_sl);
   if (!ours.ok())
     std::printf("    afc: %s\n", ours.reason.c_str());
-  if (sl_ok) {
-    const double abscissa =
-        Eigen::EigenSolver<MatrixXd>(e.a - e.g * theirs, false).eigenvalues().real().maxCoeff();
-    if (!(abscissa < 0.0))
-      std::printf("    SLICOT's X does not stabilise A - G X (max Re lambda = %.3g)\n", abscissa);
-  }
+  if (sl_ok)
+    report_unstabilised(e.a, e.g, theirs);
   if (e.exact) {
     const double scale = std::max(e.x.norm(), 1e-300);
     std::printf("    exact X known: afc error %.2e, SLICOT error %.2e (relative, Frobenius)\n",
