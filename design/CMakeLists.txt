@@ -16,6 +16,7 @@ add_library(afc_design STATIC
   src/quasi_triangular.cpp
   src/real_schur.cpp
   src/schur_reorder.cpp
+  src/separation.cpp
   src/small_schur.cpp
   src/robots.cpp
   src/riccati.cpp

@@ -37,6 +37,7 @@ afc_add_test_suite(design_tests LABEL unit
           design/equation_plant_test.cpp runtime/allocation_counter.cpp
           design/sim_metrics_test.cpp design/small_schur_test.cpp design/schur_reorder_test.cpp
           design/care_sign_test.cpp
+          design/separation_test.cpp
   LIBS afc_design afc_examples)
 # Tests of internal building blocks (design/src/*.hpp) next to the public API's.
 target_include_directories(design_tests PRIVATE ${PROJECT_SOURCE_DIR}/design/src)

@@ -23,6 +23,7 @@ nlohmann::json lyapunov_json(const design::LyapunovResult& r, const char* equati
           {"relative_residual", r.relative_residual},
           {"eigenvalue_gap", r.eigenvalue_gap},
           {"spectral_abscissa", r.spectral_abscissa},
+          {"separation", r.separation},
           {"refinement_steps", r.refinement_steps}};
 }
 
@@ -55,6 +56,7 @@ nlohmann::json riccati_json(const design::RiccatiResult& r, const char* equation
       {"X", io::to_json_rows(r.x)},
       {"relative_residual", r.relative_residual},
       {"closed_loop_abscissa", r.closed_loop_abscissa},
+      {"separation", r.separation},
       {"newton_steps", r.newton_steps}};
   if (discrete)
     j["doubling_steps"] = r.doubling_steps;
@@ -123,11 +125,18 @@ int solve_text(const std::string& kind, const std::string& text, const std::stri
     const auto n = static_cast<std::ptrdiff_t>(a.rows());
     const Eigen::MatrixXd q = root.at("Q").matrix(n, n);
 
+    // The command line reports the separation too: its cost (a few quasi-triangular solves, and
+    // for the Riccati equations a Schur form of the closed loop) is nothing beside a process.
+    design::LyapunovOptions lyapunov_options;
+    lyapunov_options.estimate_separation = true;
+    design::RiccatiOptions riccati_options;
+    riccati_options.estimate_separation = true;
     nlohmann::json result;
     std::string failure;
     if (!riccati) {
-      const design::LyapunovResult r = kind == "lyap" ? design::solve_continuous_lyapunov(a, q)
-                                                      : design::solve_discrete_lyapunov(a, q);
+      const design::LyapunovResult r =
+          kind == "lyap" ? design::solve_continuous_lyapunov(a, q, lyapunov_options)
+                         : design::solve_discrete_lyapunov(a, q, lyapunov_options);
       if (r.status == design::SolveStatus::kInvalidInput)
         fail_on_matrix(root, r.reason);
       if (!r.ok())
@@ -140,11 +149,12 @@ int solve_text(const std::string& kind, const std::string& text, const std::stri
       if (with_g) {
         if (root.has("B") || root.has("R"))
           root.at("G").fail("give either G or B and R, not both");
-        r = design::solve_care_with_g(a, root.at("G").matrix(n, n), q);
+        r = design::solve_care_with_g(a, root.at("G").matrix(n, n), q, riccati_options);
       } else {
         const Eigen::MatrixXd b = root.at("B").matrix(n, -1);
         const Eigen::MatrixXd rr = root.at("R").matrix(b.cols(), b.cols());
-        r = kind == "care" ? design::solve_care(a, b, q, rr) : design::solve_dare(a, b, q, rr);
+        r = kind == "care" ? design::solve_care(a, b, q, rr, riccati_options)
+                           : design::solve_dare(a, b, q, rr, riccati_options);
       }
       if (r.status == design::RiccatiStatus::kInvalidInput)
         fail_on_matrix(root, r.reason);

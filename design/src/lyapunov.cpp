@@ -12,6 +12,7 @@
 #include "blas.hpp"
 #include "quasi_triangular.hpp"
 #include "real_schur.hpp"
+#include "separation.hpp"
 
 namespace afc::design {
 namespace {
@@ -186,6 +187,11 @@ LyapunovResult solve(Kind kind, const Eigen::MatrixXd& a, const Eigen::MatrixXd&
                                    : (a_norm * a_norm + 1.0) * x.norm() + q_norm;
     return denominator > 0.0 ? std::sqrt(squared) / denominator : std::sqrt(squared);
   };
+  if (options.estimate_separation) {
+    result.separation = detail::estimate_symmetric_separation(
+        f.t, kind == Kind::kContinuous ? detail::LyapunovOperator::kContinuous
+                                       : detail::LyapunovOperator::kDiscrete);
+  }
   // The error D = X* - X solves the same equation with Q replaced by the residual.
   return refined(solve_for(q), residual_of, solve_for, options, std::move(result));
 }

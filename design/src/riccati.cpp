@@ -18,6 +18,7 @@
 #include "quasi_triangular.hpp"
 #include "real_schur.hpp"
 #include "schur_reorder.hpp"
+#include "separation.hpp"
 #include "small_schur.hpp"
 
 // LAPACK (Fortran): ordered real Schur and ordered generalised Schur forms. LOGICAL is int with
@@ -684,6 +685,26 @@ RiccatiResult care_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   return by_schur;
 }
 
+// RiccatiOptions::estimate_separation: sep of the closed-loop Lyapunov (CARE) or Stein (DARE)
+// operator on symmetric matrices, from a real Schur form of the closed-loop matrix.
+RiccatiResult with_separation(RiccatiResult result, const Eigen::MatrixXd& closed_loop,
+                              detail::LyapunovOperator kind) {
+  const detail::RealSchurForm f = detail::real_schur(closed_loop);
+  result.separation = f.ok ? detail::estimate_symmetric_separation(f.t, kind)
+                           : std::numeric_limits<double>::quiet_NaN();
+  return result;
+}
+
+RiccatiResult care_with_diagnostics(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
+                                    const Eigen::MatrixXd& q, const RiccatiOptions& options) {
+  RiccatiResult result = care_core(a, g, q, options);
+  if (!result.ok() || !options.estimate_separation)
+    return result;
+  Eigen::MatrixXd closed_loop = a;
+  detail::gemm('N', 'N', -1.0, g, result.x, 1.0, closed_loop);
+  return with_separation(std::move(result), closed_loop, detail::LyapunovOperator::kContinuous);
+}
+
 }  // namespace
 
 double care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Eigen::MatrixXd& q,
@@ -709,7 +730,7 @@ RiccatiResult solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   if (!result.reason.empty())
     return result;
   const Eigen::MatrixXd g = control_weight(b, r_factor);
-  return care_core(a, g, q, options);
+  return care_with_diagnostics(a, g, q, options);
 }
 
 RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
@@ -722,7 +743,7 @@ RiccatiResult solve_care_with_g(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     result.reason = "G must be symmetric";
   if (!result.reason.empty())
     return result;
-  return care_core(a, g, q, options);
+  return care_with_diagnostics(a, g, q, options);
 }
 
 double dare_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
@@ -952,15 +973,13 @@ RiccatiResult dare_by_generalised_schur(const Eigen::MatrixXd& a, const Eigen::M
 
 }  // namespace
 
-RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
-                         const RiccatiOptions& options) {
+namespace {
+
+// The method choice of RiccatiOptions::dare_method on validated inputs (G = B R^{-1} B^T).
+RiccatiResult dare_core(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                        const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                        const Eigen::MatrixXd& g, const RiccatiOptions& options) {
   RiccatiResult result;
-  Eigen::LLT<Eigen::MatrixXd> r_factor;
-  result.reason = check_inputs(a, &b, &r, q, &r_factor);
-  if (!result.reason.empty())
-    return result;
-  const Eigen::MatrixXd g = control_weight(b, r_factor);
   int doubling_steps = 0;
   std::string doubling_failure;
   if (options.dare_method != DareMethod::kGeneralisedSchur) {
@@ -979,6 +998,25 @@ RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
       result.reason += " (doubling: " + doubling_failure + ")";
   }
   return result;
+}
+
+}  // namespace
+
+RiccatiResult solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                         const RiccatiOptions& options) {
+  Eigen::LLT<Eigen::MatrixXd> r_factor;
+  RiccatiResult result;
+  result.reason = check_inputs(a, &b, &r, q, &r_factor);
+  if (!result.reason.empty())
+    return result;
+  result = dare_core(a, b, q, r, control_weight(b, r_factor), options);
+  if (!result.ok() || !options.estimate_separation)
+    return result;
+  DareEvaluation closed;
+  closed.evaluate(a, b, q, r, result.x);
+  return with_separation(std::move(result), closed.closed_loop,
+                         detail::LyapunovOperator::kDiscrete);
 }
 
 }  // namespace afc::design

@@ -54,6 +54,8 @@ TEST(SolveCommand, SolvesEachEquation) {
   ASSERT_EQ(dlyap.code, 0) << dlyap.err;
   EXPECT_NEAR(nlohmann::json::parse(dlyap.out)["X"][0][0].get<double>(), 4.0,
               1e-15);  // 3 / (1 - 0.25)
+  // The separation of a 1 x 1 operator is its modulus: |0.5^2 - 1|.
+  EXPECT_NEAR(nlohmann::json::parse(dlyap.out)["separation"].get<double>(), 0.75, 1e-15);
 
   const Outcome care =
       solve("care",
@@ -65,11 +67,17 @@ TEST(SolveCommand, SolvesEachEquation) {
       solve("care", R"({"A": [[1]], "G": [[1]], "Q": [[3]]})");  // 2x - x^2 + 3 = 0
   ASSERT_EQ(care_g.code, 0) << care_g.err;
   EXPECT_NEAR(nlohmann::json::parse(care_g.out)["X"][0][0].get<double>(), 3.0, 1e-14);
+  // Closed loop 1 - 1 * 3 = -2: the operator d -> -4 d.
+  EXPECT_NEAR(nlohmann::json::parse(care_g.out)["separation"].get<double>(), 4.0, 1e-13);
 
   const Outcome dare = solve("dare", R"({"A": [[1]], "B": [[1]], "Q": [[1]], "R": [[1]]})");
   ASSERT_EQ(dare.code, 0) << dare.err;  // x^2 - x - 1 = 0: the golden ratio
   EXPECT_NEAR(nlohmann::json::parse(dare.out)["X"][0][0].get<double>(), (1 + std::sqrt(5.0)) / 2,
               1e-14);
+  // Closed loop 1 / (1 + x) with x the golden ratio: the operator d -> (lambda^2 - 1) d.
+  const double lambda = 1.0 / (1.0 + (1 + std::sqrt(5.0)) / 2);
+  EXPECT_NEAR(nlohmann::json::parse(dare.out)["separation"].get<double>(), 1.0 - lambda * lambda,
+              1e-13);
 }
 
 TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
@@ -114,6 +122,7 @@ TEST(SolveCommand, ReportsTheMethodAndAnyFallback) {
     for (int j = 0; j < 17; ++j)
       EXPECT_NEAR(sign["X"][i][j].get<double>(), i == j ? 1.0 : 0.0, 1e-14) << i << "," << j;
   EXPECT_NEAR(sign["closed_loop_abscissa"].get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(sign["separation"].get<double>(), 2.0, 1e-12);  // closed loop -I: d -> -2 d
 
   // x^2 - x - 1 = 0 by doubling (A = B = Q = R = 1).
   const nlohmann::json dare = nlohmann::json::parse(

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 namespace afc::design {
@@ -21,6 +22,9 @@ struct LyapunovOptions {
   double refinement_threshold = 1e-14;
   /// min |lambda_i + lambda_j| / ||A||_F below this is reported as singular.
   double singularity_tolerance = 1e-13;
+  /// Also estimate the separation (LyapunovResult::separation, SB03MD's SEP): about five more
+  /// quasi-triangular solves (Lyapunov and Stein equations; not the Sylvester equation).
+  bool estimate_separation = false;
 };
 
 /// Solution and diagnostics. X is empty unless status == kOk.
@@ -33,6 +37,13 @@ struct LyapunovResult {
   /// min_{i,j} |lambda_i(A) + lambda_j(A)|: the eigenvalue gap of the Lyapunov operator. It bounds
   /// the separation from above (equal for normal A), so a small value warns of ill-conditioning.
   double eigenvalue_gap = 0.0;
+  /// With LyapunovOptions::estimate_separation: an estimate of sep = min ||L(X)||_F / ||X||_F
+  /// over symmetric X != 0 for L(X) = A^T X + X A (A^T X A - X), the reciprocal of the norm of
+  /// L^{-1} that bounds the forward error (||dX|| <= ||dQ|| / sep for a perturbation dQ of Q).
+  /// It is at most the eigenvalue gap for a normal A and can be far smaller for a non-normal one;
+  /// LAPACK's 1-norm estimator of L^{-1}, usually within a factor 3 of the 1-norm value. NaN when
+  /// not estimated; 0 when L is numerically singular.
+  double separation = std::numeric_limits<double>::quiet_NaN();
   /// Continuous: max Re lambda(A) (< 0: Hurwitz, and then X > 0 whenever Q > 0, Lemma 1).
   /// Discrete: the spectral radius max |lambda(A)| (< 1: Schur stable).
   double spectral_abscissa = 0.0;

@@ -59,6 +59,9 @@ struct RiccatiOptions {
   /// DARE doubling: at most this many doubling steps (each squares the closed-loop contraction;
   /// 40 steps cover spectral radii up to 1 - 3e-11).
   int max_doubling_steps = 40;
+  /// Also estimate RiccatiResult::separation (SB02RD's SEP): a real Schur form of the closed-loop
+  /// matrix and about five quasi-triangular solves, after the solve.
+  bool estimate_separation = false;
 };
 
 struct RiccatiResult {
@@ -90,6 +93,13 @@ struct RiccatiResult {
   /// that X is ill-determined. NaN for the DARE by doubling, which forms no basis; also set when
   /// the solve failed at or after the basis.
   double basis_rcond = std::numeric_limits<double>::quiet_NaN();
+  /// With RiccatiOptions::estimate_separation, on success: an estimate of the separation of the
+  /// closed-loop operator on symmetric matrices, sep = min ||L(D)||_F / ||D||_F with L(D) =
+  /// A_c^T D + D A_c (CARE, A_c = A - G X) or A_c^T D A_c - D (DARE, A_c = A - B K), as
+  /// LyapunovResult::separation. Its reciprocal bounds how much the equation amplifies a
+  /// perturbation of Q (||dX|| <= ||dQ|| / sep to first order); a small value marks an
+  /// ill-conditioned X. NaN when not estimated.
+  double separation = std::numeric_limits<double>::quiet_NaN();
   /// The fallback taken on the way to a solution, empty if none: DARE (kAuto), why doubling was
   /// abandoned for QZ; CARE (kAuto), why the sign function was abandoned for the Schur method,
   /// and how many Newton steps needed a Lyapunov solve of their own because the correction from
