@@ -449,6 +449,16 @@ int main(int argc, char** argv) {
     q(0, 0) = q(1, 1) = 0.0;
     care_case("care lightly damped n=40", a, b, q);
   }
+  // A stabilisable CARE at the largest order of the suite: stable A plus 0.4 I (some unstable
+  // modes), n / 4 inputs, Q = C^T C + 1e-3 I. Its own random stream.
+  {
+    const int n = 200;
+    std::mt19937 large_rng(200);
+    const MatrixXd a = shifted_stable(n, large_rng, 0.2) + 0.4 * MatrixXd::Identity(n, n);
+    const MatrixXd b = random_matrix(n, n / 4, large_rng);
+    const MatrixXd c = random_matrix(n, n, large_rng, 1.0 / std::sqrt(n));
+    care_case("care random n=200", a, b, c.transpose() * c + 1e-3 * MatrixXd::Identity(n, n));
+  }
   for (int n : {2, 10, 50}) {
     dare_case("dare random n=" + std::to_string(n), random_matrix(n, n, rng, 1.0 / std::sqrt(n)),
               random_matrix(n, 2, rng), MatrixXd::Identity(n, n));

@@ -140,7 +140,11 @@ class SymmetricInverse {
       if (pivots_[static_cast<std::size_t>(i)] > 0) {
         log_abs_det += std::log(std::abs(f(i, i)));
       } else {
-        log_abs_det += std::log(std::abs(f(i, i) * f(i + 1, i + 1) - f(i + 1, i) * f(i + 1, i)));
+        // d11 d22 - d21^2 = t^2 ((d11 / t)(d22 / t) - 1) with t = |d21|, which Bunch-Kaufman's
+        // choice of a 2 x 2 pivot makes the largest entry: no overflow or underflow in forming it.
+        const double t = std::abs(f(i + 1, i));
+        log_abs_det +=
+            2.0 * std::log(t) + std::log(std::abs((f(i, i) / t) * (f(i + 1, i + 1) / t) - 1.0));
         ++i;
       }
     }

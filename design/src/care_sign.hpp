@@ -4,7 +4,8 @@
 //
 // Why: the Schur method spends almost all of its time in the QR iteration of the 2n x 2n
 // Hamiltonian (dgees), work that runs at the speed of level-1/2 kernels. The sign iteration needs
-// one 2n x 2n symmetric inverse per step (Bunch-Kaufman, blocked level-3 work), 5-14 steps on
+// one 2n x 2n symmetric inverse per step (Bunch-Kaufman: a blocked factorisation, then dsytri),
+// 5-14 steps on
 // the benchmark problems, and the stable invariant subspace then follows from one least-squares
 // solve. Measured against SLICOT's SB02MD (dgees on the same Hamiltonian) it takes 0.25-0.75 of
 // its time at n = 20-100. It is not backward stable as the Schur form is, which is why the caller

@@ -421,7 +421,7 @@ double scaled_hamiltonian_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
 }
 
 // Relative residual the sign-function solution must reach (after its Newton steps) to be
-// accepted: half the unit roundoff, the level a backward stable method reaches; above it the
+// accepted: the unit roundoff (2^-53), the level a backward stable method reaches; above it the
 // Schur method is used. After the forced Newton step the well-conditioned problems end at
 // 1e-19-1e-17 (every sign-function row of the benchmark). Ill-conditioned ones can end near
 // 2e-16 (a rank-2 Q, X of norm 1e11: the Newton steps stall on their ill-conditioned Lyapunov
@@ -454,6 +454,7 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
       a, alpha * g, q / alpha, options.max_sign_iterations, detail::SignInverse::kBunchKaufman, x);
   result.sign_iterations = sign.iterations;
   if (!sign.ok && sign.singular_basis && sign.basis_rcond <= kConclusivelySingularBasis) {
+    const std::string bunch_kaufman = sign.why_not;
     // A refusal stands only if the iteration with LU inverses confirms it. In this range the
     // basis condition numbers of numerically unstabilisable problems scatter over decades with
     // the rounding of the iteration: on 150 random CAREs, one with a stabilising solution (which
@@ -462,6 +463,8 @@ RiccatiResult care_by_sign_function(const Eigen::MatrixXd& a, const Eigen::Matri
     sign = detail::care_from_sign_function(a, alpha * g, q / alpha, options.max_sign_iterations,
                                            detail::SignInverse::kLu, x);
     result.sign_iterations += sign.iterations;
+    if (!sign.ok && !sign.singular_basis)
+      sign.why_not = bunch_kaufman + " (Bunch-Kaufman inverses); with LU inverses, " + sign.why_not;
   }
   result.basis_rcond = sign.basis_rcond;
   if (!sign.ok) {

@@ -135,6 +135,32 @@ TEST(Separation, JordanLikeBlockIsFarFromItsEigenvalueGap) {
   }
 }
 
+// The estimator's second operator, the inverse of L's adjoint, through the order-reversed
+// transposed Schur form: T Y + Y T^T = C (T Y T^T - Y = C) on Schur forms with 2 x 2 blocks.
+TEST(Separation, AdjointSolveInvertsTheAdjointOperator) {
+  std::mt19937 rng(59);
+  for (int n : {7, 24}) {
+    Eigen::MatrixXd a = test::random_matrix(n, n, rng, 1.0 / std::sqrt(n));
+    const detail::RealSchurForm f = detail::real_schur(a);
+    ASSERT_TRUE(f.ok);
+    int pairs = 0;
+    for (const auto& block : f.blocks)
+      pairs += block.size == 2 ? 1 : 0;
+    ASSERT_GT(pairs, 0) << "the test needs 2 x 2 blocks";
+    const Eigen::MatrixXd g = test::random_matrix(n, n, rng);
+    const Eigen::MatrixXd c = g + g.transpose();
+    // Shifted to be stable (continuous) and scaled to be a contraction (discrete): both solvable.
+    const Eigen::MatrixXd stable = f.t - 1.5 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd y = c;
+    detail::solve_adjoint(stable, detail::LyapunovOperator::kContinuous, y);
+    EXPECT_LT((stable * y + y * stable.transpose() - c).norm(), 1e-12 * c.norm()) << n;
+    const Eigen::MatrixXd contraction = 0.5 * f.t;
+    y = c;
+    detail::solve_adjoint(contraction, detail::LyapunovOperator::kDiscrete, y);
+    EXPECT_LT((contraction * y * contraction.transpose() - y - c).norm(), 1e-12 * c.norm()) << n;
+  }
+}
+
 TEST(Separation, NotEstimatedUnlessAsked) {
   const Eigen::MatrixXd a = -Eigen::MatrixXd::Identity(3, 3), q = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_TRUE(std::isnan(solve_continuous_lyapunov(a, q).separation));

@@ -40,9 +40,10 @@ struct LyapunovResult {
   /// With LyapunovOptions::estimate_separation: an estimate of sep = min ||L(X)||_F / ||X||_F
   /// over symmetric X != 0 for L(X) = A^T X + X A (A^T X A - X), the reciprocal of the norm of
   /// L^{-1} that bounds the forward error (||dX|| <= ||dQ|| / sep for a perturbation dQ of Q).
-  /// It is at most the eigenvalue gap for a normal A and can be far smaller for a non-normal one;
-  /// LAPACK's 1-norm estimator of L^{-1}, usually within a factor 3 of the 1-norm value. NaN when
-  /// not estimated; 0 when L is numerically singular.
+  /// sep itself is at most the eigenvalue gap (equal for a symmetric A, where the estimate is
+  /// exact as well) and can be far smaller for a non-normal A. LAPACK's 1-norm estimator of
+  /// L^{-1}, usually within a factor 3 of the 1-norm value. NaN when not estimated (also when the
+  /// equation was refused as singular); 0 when one of its solves overflowed.
   double separation = std::numeric_limits<double>::quiet_NaN();
   /// Continuous: max Re lambda(A) (< 0: Hurwitz, and then X > 0 whenever Q > 0, Lemma 1).
   /// Discrete: the spectral radius max |lambda(A)| (< 1: Schur stable).

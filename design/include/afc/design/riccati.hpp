@@ -114,7 +114,7 @@ struct RiccatiResult {
 /// default, the matrix sign function of H (Newton iteration on the symmetric J H with spectral,
 /// then determinantal scaling, then (sign H + I) [I; X] = 0 by least squares), whose solution is
 /// accepted only if it stabilises A - G X away from the axis and reaches a relative residual of
-/// half the unit roundoff (1.1e-16); otherwise the Schur method runs and `fallback` says why (a
+/// the unit roundoff (1.1e-16); otherwise the Schur method runs and `fallback` says why (a
 /// basis singular to working precision is refused directly, see CareMethod::kAuto). Either is
 /// followed by Newton-Kleinman refinement with exact line search while the residual is above
 /// `refinement_threshold`; the sign function's solution is always offered one exact step, kept if
