@@ -98,6 +98,16 @@ double log_spectral_radius(int m, double* v, double* u, const Apply& apply) {
   return log_growth / counted;
 }
 
+// log |d11 d22 - d21^2| for a 2 x 2 pivot block of Bunch-Kaufman's D, whose off-diagonal entry
+// t = |d21| is its largest: formed directly unless t^2 could overflow or underflow, then as
+// t^2 ((d11 / t)(d22 / t) - 1).
+double log_abs_det_2x2(double d11, double d21, double d22) {
+  const double t = std::abs(d21);
+  if (t > 1e-150 && t < 1e150)
+    return std::log(std::abs(d11 * d22 - d21 * d21));
+  return 2.0 * std::log(t) + std::log(std::abs((d11 / t) * (d22 / t) - 1.0));
+}
+
 // The inverse of a symmetric m x m matrix of which the lower triangle is given, with log |det|,
 // by either factorisation (SignInverse); the workspace is kept between calls.
 class SymmetricInverse {
@@ -140,11 +150,7 @@ class SymmetricInverse {
       if (pivots_[static_cast<std::size_t>(i)] > 0) {
         log_abs_det += std::log(std::abs(f(i, i)));
       } else {
-        // d11 d22 - d21^2 = t^2 ((d11 / t)(d22 / t) - 1) with t = |d21|, which Bunch-Kaufman's
-        // choice of a 2 x 2 pivot makes the largest entry: no overflow or underflow in forming it.
-        const double t = std::abs(f(i + 1, i));
-        log_abs_det +=
-            2.0 * std::log(t) + std::log(std::abs((f(i, i) / t) * (f(i + 1, i + 1) / t) - 1.0));
+        log_abs_det += log_abs_det_2x2(f(i, i), f(i + 1, i), f(i + 1, i + 1));
         ++i;
       }
     }
