@@ -24,8 +24,20 @@ LyapunovOptions estimating() {
   return o;
 }
 
+RiccatiOptions estimating_riccati() {
+  RiccatiOptions o;
+  o.estimate_separation = true;
+  return o;
+}
+
 Eigen::MatrixXd random_orthogonal(Eigen::Index n, std::mt19937& rng) {
   return Eigen::HouseholderQR<Eigen::MatrixXd>(test::random_matrix(n, n, rng)).householderQ();
+}
+
+// U diag(d) U^T, symmetrised.
+Eigen::MatrixXd rotated_diagonal(const Eigen::MatrixXd& u, const Eigen::VectorXd& d) {
+  const Eigen::MatrixXd m = u * d.asDiagonal() * u.transpose();
+  return 0.5 * (m + m.transpose());
 }
 
 // The operator on symmetric matrices in the estimator's orthonormal coordinates (upper triangle
@@ -183,12 +195,8 @@ TEST(Separation, CareClosedLoopOfDecoupledEquations) {
       smallest = std::min(smallest, std::sqrt(a[i] * a[i] + g[i] * q[i]));
     }
     const Eigen::MatrixXd u = random_orthogonal(n, rng);
-    auto rotated = [&](const Eigen::VectorXd& d) {
-      const Eigen::MatrixXd m = u * d.asDiagonal() * u.transpose();
-      return Eigen::MatrixXd(0.5 * (m + m.transpose()));
-    };
-    RiccatiOptions o;
-    o.estimate_separation = true;
+    auto rotated = [&](const Eigen::VectorXd& d) { return rotated_diagonal(u, d); };
+    const RiccatiOptions o = estimating_riccati();
     const RiccatiResult r = solve_care_with_g(rotated(a), rotated(g), rotated(q), o);
     ASSERT_TRUE(r.ok()) << r.reason;
     EXPECT_NEAR(r.separation, 2.0 * smallest, 1e-10 * smallest) << n;
@@ -215,12 +223,8 @@ TEST(Separation, DareClosedLoopOfDecoupledEquations) {
       for (int j = i; j < n; ++j)
         expected = std::min(expected, std::abs(1.0 - lambda[i] * lambda[j]));
     const Eigen::MatrixXd u = random_orthogonal(n, rng);
-    auto rotated = [&](const Eigen::VectorXd& d) {
-      const Eigen::MatrixXd m = u * d.asDiagonal() * u.transpose();
-      return Eigen::MatrixXd(0.5 * (m + m.transpose()));
-    };
-    RiccatiOptions o;
-    o.estimate_separation = true;
+    auto rotated = [&](const Eigen::VectorXd& d) { return rotated_diagonal(u, d); };
+    const RiccatiOptions o = estimating_riccati();
     const RiccatiResult result = solve_dare(rotated(a), Eigen::MatrixXd::Identity(n, n), rotated(q),
                                             r * Eigen::MatrixXd::Identity(n, n), o);
     ASSERT_TRUE(result.ok()) << result.reason;
