@@ -431,8 +431,9 @@ constexpr double kSignAcceptedResidual = 0.5 * std::numeric_limits<double>::epsi
 
 // A least-squares basis with a reciprocal condition number at most this (10 ulp) is singular to
 // working precision: no method could tell it from a singular one, and the Schur method's own
-// test (rcond of Y1 below 1e-14) would refuse it as well, so the sign function's refusal stands.
-// Between this and the sign function's threshold the Schur method decides.
+// test (rcond of Y1 below 1e-14) would refuse it as well, so the sign function's refusal stands
+// once the iteration with LU inverses has confirmed it (see care_by_sign_function). Between this
+// and the sign function's threshold the Schur method decides.
 constexpr double kConclusivelySingularBasis = 10.0 * std::numeric_limits<double>::epsilon();
 
 // The CARE by the matrix sign function (care_sign.hpp), refined by exact Newton-Kleinman steps
